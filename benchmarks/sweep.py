@@ -11,6 +11,11 @@ in a real sweep). Then one of the variants alone through the task's own dm_contr
 environment (the single C run, engine ``serial``), timed, and compared with its batch row
 (peak head X displacement: the issue's 1% criterion).
 
+The same single run is also timed with every core busy (one copy per core, forked processes at
+once): ``single_run_speed_x_cores`` assumes a core runs as fast when its neighbours work, and
+on shared-cache or SMT machines it does not. ``batch_over_concurrent_singles`` compares the batch
+with what the machine's cores give when all of them run single runs.
+
     python benchmarks/sweep.py --n 8
     python benchmarks/sweep.py --n 16 --threads 2 --chunk 16
     python benchmarks/sweep.py --engine warp --n 1024 --chunk 1024 [--timestep 5e-4]   # GPU machine
@@ -20,6 +25,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import multiprocessing
 import os
 import platform
 import sys
@@ -71,6 +77,23 @@ def cpu_model() -> str:
     except OSError:
         pass
     return platform.processor() or platform.machine()
+
+
+_FORKED_RUN = None  # the single run the forked processes of concurrent_single_runs call
+
+
+def _timed(_):
+    t0 = time.perf_counter()
+    _FORKED_RUN()
+    return time.perf_counter() - t0
+
+
+def concurrent_single_runs(run, copies: int) -> list[float]:
+    """Wall (s) of each of ``copies`` single runs started at once in forked processes."""
+    global _FORKED_RUN
+    _FORKED_RUN = run
+    with multiprocessing.get_context("fork").Pool(copies) as pool:
+        return pool.map(_timed, range(copies), chunksize=1)
 
 
 def main() -> int:
@@ -129,12 +152,16 @@ def main() -> int:
         single_s.append(time.perf_counter() - t0)
         single = sum(single_s) / 2
         out["single_run_walls_s"] = [round(x, 2) for x in single_s]
+        busy = concurrent_single_runs(single_run, cores)
+        out["single_run_walls_all_cores_busy_s"] = [round(x, 2) for x in busy]
         out["load_average_at_end"] = os.getloadavg()[0]
         batch_head = float(df.loc[df["variant"] == 0, "head_cg_x_m_peak"].iloc[0])
         single_head = float(rows[0]["head_cg_x_m_peak"])
         out.update({"single_run_wall_s": round(single, 2), "single_runs_per_s": round(1 / single, 4),
                     "single_run_speed_x_cores": round(cores / single, 4),
                     "batch_over_single_x_cores": round((args.n / wall) / (cores / single), 3),
+                    "single_speed_all_cores_busy_over_alone": round(single / (sum(busy) / len(busy)), 3),
+                    "batch_over_concurrent_singles": round((args.n / wall) / (cores / (sum(busy) / len(busy))), 3),
                     "head_x_peak_batch_m": batch_head, "head_x_peak_single_m": single_head,
                     "head_x_rel_diff": abs(batch_head / single_head - 1)})
     print(json.dumps(out, indent=1))
@@ -144,6 +171,9 @@ def main() -> int:
         print(f"single C run {out['single_run_wall_s']} s -> x {cores} cores = {out['single_run_speed_x_cores']:.3f} "
               f"variants/s; batch / that = {out['batch_over_single_x_cores']}; head X batch vs single "
               f"{out['head_x_rel_diff']:.2e}")
+        print(f"the same single run with all {cores} cores busy (one copy each): {out['single_run_walls_all_cores_busy_s']} s, "
+              f"{out['single_speed_all_cores_busy_over_alone']} of its speed alone; batch / {cores} such runs = "
+              f"{out['batch_over_concurrent_singles']}")
     return 0
 
 
