@@ -28,6 +28,7 @@ import numpy as np
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
 from hbm_mujoco import tasks  # noqa: E402
+from hbm_mujoco.tasks.common import frozen_heap  # noqa: E402
 
 
 def measure(name: str, duration_ms: float | None, cache: Path, model: Path | None = None) -> dict:
@@ -39,13 +40,14 @@ def measure(name: str, duration_ms: float | None, cache: Path, model: Path | Non
     t0 = time.perf_counter()
     env = tasks.load(name, **options)
     build = time.perf_counter() - t0
-    ts = env.reset()
     steps = 0
-    t1 = time.perf_counter()
-    while not ts.last():
-        ts = env.step(np.zeros(0))
-        steps += 1
-    wall = time.perf_counter() - t1
+    with frozen_heap():  # as hbm-mujoco run steps
+        ts = env.reset()
+        t1 = time.perf_counter()
+        while not ts.last():
+            ts = env.step(np.zeros(0))
+            steps += 1
+        wall = time.perf_counter() - t1
     sim_ms = steps * env.physics.model.opt.timestep * 1e3
     return {"task": name, "simulated_ms": round(sim_ms, 3), "wall_s": round(wall, 3),
             "wall_ms_per_sim_ms": round(wall * 1e3 / sim_ms, 2), "build_and_settle_s": round(build, 2),

@@ -33,7 +33,7 @@ def run_task(task: str, out: str | Path, *, model: str | Path | None = None, dur
     first (channels and summary with ``"completed": false``).
     """
     from . import tasks
-    from .tasks.common import InstabilityError
+    from .tasks.common import InstabilityError, frozen_heap
 
     out = Path(out)
     out.mkdir(parents=True, exist_ok=True)
@@ -51,7 +51,7 @@ def run_task(task: str, out: str | Path, *, model: str | Path | None = None, dur
     next_frame = 0.0
     failure = None
     t1 = time.perf_counter()
-    with SimProgress(limit, desc=task, disable=not progress) as bar:
+    with SimProgress(limit, desc=task, disable=not progress) as bar, frozen_heap():
         ts = env.reset()
         try:
             while not ts.last():

@@ -21,6 +21,7 @@ The knee springs of the frontal sled use the same mechanism (both ways, not tens
 
 from __future__ import annotations
 
+import functools
 from dataclasses import dataclass
 
 import mujoco
@@ -147,12 +148,27 @@ def restraint_controls(lengths: np.ndarray, rest: np.ndarray, tension_only: np.n
     return -np.where(tension_only, np.maximum(e, 0.0), e)
 
 
+@functools.lru_cache(maxsize=64)
+def _restraint_index(restraints: tuple) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Tendon ids, actuator ids and tension-only flags of the restraints, as arrays (once per set:
+    these are read every physics step)."""
+    return (np.array([r.tendon for r in restraints], int), np.array([r.actuator for r in restraints], int),
+            np.array([r.tension_only for r in restraints], bool))
+
+
 def restraint_ctrl(model, data, restraints) -> None:
     """Before a step: each restraint motor's control is minus the spring's elongation now."""
     if len(restraints):
-        tendons = [r.tendon for r in restraints]
-        data.ctrl[[r.actuator for r in restraints]] = restraint_controls(
-            data.ten_length[tendons], model.tendon_lengthspring[tendons, 1], [r.tension_only for r in restraints])
+        tendons, actuators, one_sided = _restraint_index(tuple(restraints))
+        data.ctrl[actuators] = restraint_controls(data.ten_length[tendons], model.tendon_lengthspring[tendons, 1],
+                                                  one_sided)
+
+
+def tensions(model, data, restraints) -> np.ndarray:
+    """:func:`tension` of several restraints at once (N), in their order."""
+    tendons, actuators, one_sided = _restraint_index(tuple(restraints))
+    control = restraint_controls(data.ten_length[tendons], model.tendon_lengthspring[tendons, 1], one_sided)
+    return -model.actuator_gainprm[actuators, 0] * control
 
 
 def tension(model, data, r: Restraint) -> float:

@@ -8,6 +8,8 @@ geoms collide with environment geoms whose ``conaffinity`` is 1 (see the convert
 
 from __future__ import annotations
 
+import contextlib
+import gc
 import hashlib
 import re
 from dataclasses import dataclass, field
@@ -226,8 +228,26 @@ class Channels:
         return np.asarray(self.time), {k: np.asarray(v) for k, v in self.values.items()}
 
 
+@contextlib.contextmanager
+def frozen_heap():
+    """Around a step loop: the objects that exist already (dm_control, trimesh, scipy and the
+    model: ~10^6) are left out of the garbage collector's scans (``gc.freeze``). The loop makes
+    small short-lived objects every step, and each collection they trigger otherwise walks that
+    whole heap (perf, frontal sled: 1.6-2.8 % of the samples in ``gc_collect_main``)."""
+    gc.collect()
+    gc.freeze()
+    try:
+        yield
+    finally:
+        gc.unfreeze()
+
+
 class InstabilityError(RuntimeError):
     """The simulation diverged; the message names the time and the body or joint involved."""
+
+
+_BAD_WARNINGS = np.array([mujoco.mjtWarning.mjWARN_BADQACC, mujoco.mjtWarning.mjWARN_BADQVEL,
+                          mujoco.mjtWarning.mjWARN_BADQPOS], int)
 
 
 def check_state(model: mujoco.MjModel, data: mujoco.MjData, *, max_angular_speed: float = 1000.0,
@@ -236,9 +256,12 @@ def check_state(model: mujoco.MjModel, data: mujoco.MjData, *, max_angular_speed
     fast (rad/s, m/s). Body velocities are checked, not joint-coordinate rates: a Cardan
     joint near its middle-axis singularity has large, opposite coordinate rates while the
     bone itself moves slowly."""
-    bad_warnings = (mujoco.mjtWarning.mjWARN_BADQACC, mujoco.mjtWarning.mjWARN_BADQVEL, mujoco.mjtWarning.mjWARN_BADQPOS)
-    for w in bad_warnings:
-        if data.warning[w].number:
+    warning = data.warning  # MjData's, or a sweep engine's per-simulation list of (lastinfo, number)
+    counts = warning.number[_BAD_WARNINGS] if hasattr(warning, "number") else [warning[w].number for w in _BAD_WARNINGS]
+    if any(counts):
+        for w in _BAD_WARNINGS.tolist():
+            if not data.warning[w].number:
+                continue
             dof = data.warning[w].lastinfo
             where = f"joint {model.joint(model.dof_jntid[dof]).name}" if 0 <= dof < model.nv else "unknown dof"
             raise InstabilityError(f"t = {data.time * 1e3:.2f} ms: MuJoCo {mujoco.mjtWarning(w).name} at {where}")

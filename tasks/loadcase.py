@@ -18,7 +18,7 @@ from dm_control import mujoco as dm_mujoco
 from dm_control.rl import control
 from dm_control.suite import base
 
-from .belts import BELT_TENDONS, restraint_controls, restraint_ctrl, restraints_of, tension
+from .belts import BELT_TENDONS, restraint_controls, restraint_ctrl, restraints_of, tensions
 from .common import Channels, check_state, file_hash, model_path, occupant_spec, settle_cache_path
 
 GRAVITY = 9.81
@@ -185,8 +185,9 @@ class Scene:
         return dict(zip(self._landmark_names, delta))
 
     def head_rotation(self, d, head_body: int, frame: np.ndarray | None = None) -> float:
-        R = np.eye(3) if frame is None else frame
-        Rh = R.T @ d.xmat[head_body].reshape(3, 3) @ self.ref_head.T
+        Rh = d.xmat[head_body].reshape(3, 3) @ self.ref_head.T
+        if frame is not None:
+            Rh = frame.T @ Rh
         return float(np.arctan2(Rh[0, 2], Rh[0, 0]))
 
 
@@ -214,8 +215,9 @@ class TranslatingBuckScene(Scene):
     def channel_values(self, m, d) -> dict[str, float]:
         out = self.landmark_channels(d, self.site_ids, self.channel_sites)
         out["head_rot_y_rad"] = self.head_rotation(d, self.head_body)
-        for name, r in zip(BELT_TENDONS, self.belt_restraints):
-            out[f"{name}_force_n"] = tension(m, d, r)
+        if self.belt_restraints:
+            for name, f in zip(BELT_TENDONS, tensions(m, d, self.belt_restraints).tolist()):
+                out[f"{name}_force_n"] = f
         out["kinetic_energy_j"] = d.energy[1]
         out["potential_energy_j"] = d.energy[0]
         return out

@@ -46,9 +46,12 @@ class Pulse:
 
     def at(self, t: float) -> np.ndarray:
         """Acceleration at time t (zero before the first and after the last sample)."""
-        if t < self.time[0] or t > self.time[-1]:
+        time = self.time
+        if t < time[0] or t > time[-1]:
             return np.zeros(3)
-        return np.array([np.interp(t, self.time, self.accel[:, k]) for k in range(3)])
+        i = min(int(np.searchsorted(time, t, side="right")), len(time) - 1)  # time[i-1] <= t < time[i]
+        w = (t - time[i - 1]) / (time[i] - time[i - 1])
+        return (1.0 - w) * self.accel[i - 1] + w * self.accel[i]  # np.interp of each column, at once
 
     def at_times(self, t: np.ndarray) -> np.ndarray:
         """``at`` for an array of times, (len(t), 3) (zero before the first and after the last sample)."""

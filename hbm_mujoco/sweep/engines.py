@@ -436,7 +436,7 @@ class SerialEngine(Engine):
         from dm_control import mujoco as dm_mujoco
         from dm_control.rl import control
 
-        from hbm_mujoco.tasks.common import InstabilityError
+        from hbm_mujoco.tasks.common import InstabilityError, frozen_heap
         from hbm_mujoco.tasks.loadcase import LoadCaseTask, model_bytes
 
         out = []
@@ -450,9 +450,10 @@ class SerialEngine(Engine):
                 task = LoadCaseTask(sv)
                 env = control.Environment(physics, task, time_limit=scene.cfg.duration_ms * 1e-3, n_sub_steps=1,
                                           flat_observation=False)
-                ts = env.reset()
-                while not ts.last():
-                    ts = env.step(np.zeros(0))
+                with frozen_heap():
+                    ts = env.reset()
+                    while not ts.last():
+                        ts = env.step(np.zeros(0))
             except (InstabilityError, control.PhysicsError, ValueError) as exc:
                 o.failure = str(exc)
                 o.failure_time = float(physics.data.time) if "physics" in locals() else 0.0
