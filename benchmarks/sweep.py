@@ -107,6 +107,8 @@ def main() -> int:
     ap.add_argument("--engine", default="auto", help="auto, batch, warp, serial (default auto: warp on a GPU)")
     ap.add_argument("--timestep", type=float, default=None,
                     help="physics step (s) as a [study.options] entry (default: the task's 1e-4; docs/sweep.md)")
+    ap.add_argument("--soft-tissue", choices=("lumped", "flex"), default="lumped",
+                    help="lumped: the embedded mjcf/; flex: the embedded deck converted with assets.FLEX_CONVERSION")
     args = ap.parse_args()
 
 
@@ -114,9 +116,19 @@ def main() -> int:
     from hbm_mujoco.sweep.runner import _run_group, build_scene
     import tomllib
 
-    study = sweep.parse_study(tomllib.loads(STUDY.format(duration=args.duration_ms, n=args.n,
-                                                          options=(f"[study.options]\ntimestep = {args.timestep!r}\n"
-                                                                   if args.timestep else ""))), "<benchmark>")
+    options = {}
+    if args.timestep:
+        options["timestep"] = args.timestep
+    if args.soft_tissue == "flex":
+        from hbm_mujoco.assets import DECK_DIR, FLEX_CONVERSION
+        from hbm_mujoco.convert import convert
+
+        flex_dir = Path(tempfile.mkdtemp(prefix="hbm-flex-"))
+        options["model"] = str(convert(DECK_DIR / "run_HBMMJ_F50.key", flex_dir, name="hbm_f50_flex",
+                                       **FLEX_CONVERSION).xml)
+    table = "[study.options]\n" + "".join(f"{k} = {v!r}\n" for k, v in options.items()) if options else ""
+    study = sweep.parse_study(tomllib.loads(STUDY.format(duration=args.duration_ms, n=args.n, options=table)),
+                              "<benchmark>")
     cores = os.cpu_count() or 1
     load0 = os.getloadavg()[0]
     t0 = time.perf_counter()

@@ -114,6 +114,10 @@ class WarpEngine(Engine):
                     rows[e.field] = np.repeat(np.asarray(getattr(m, e.field))[None], n, axis=0)
                 for i, v in enumerate(variants):
                     e.apply(rows[e.field][i], v.values[p_name])
+        if m.nflex and m.opt.solver == mujoco.mjtSolver.mjSOL_NEWTON:
+            # MuJoCo Warp's Newton solver under the discrete integrator requires interpolated flex
+            # nodes on 3-DOF slider bodies (ValueError otherwise); the converter's CG settings instead
+            m.opt.solver, m.opt.tolerance = mujoco.mjtSolver.mjSOL_CG, max(float(m.opt.tolerance), 1e-6)
         mw = mjw.put_model(m)
         for name, arr in rows.items():
             self._upload_field(wp, mw, name, arr)
