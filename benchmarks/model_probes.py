@@ -16,6 +16,9 @@ Variants:
 - ribs_welded: the costovertebral joints removed (each rib welded to its vertebra).
 - stops_x10: the Table II joints' stop stiffness (ESPH/EST/ESPS cards of the deck) ten times.
 - flex: the deck converted with hbm_mujoco.assets.FLEX_CONVERSION.
+- scapula_on_spine: each scapula's scapulothoracic joint on rib 5's vertebra (T5) instead of rib 5.
+- ac_welded: the acromioclavicular balls removed (clavicle and scapula one body).
+- webbing_E_half: the committed model with half the webbing modulus (task option ``webbing``).
 """
 
 from __future__ import annotations
@@ -32,6 +35,7 @@ import numpy as np
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
 from hbm_mujoco.assets import DECK_DIR, FLEX_CONVERSION, MESH_DIR, MJCF_DIR  # noqa: E402
+from hbm_mujoco.tasks.belts import WEBBING_E, Webbing  # noqa: E402
 
 MAIN_DECK = DECK_DIR / "run_HBMMJ_F50.key"
 MODEL = MJCF_DIR / "hbm_f50.xml"
@@ -87,6 +91,40 @@ def stops_x10(out: Path) -> Path:
     return convert(deck / MAIN_DECK.name, out / "mjcf", name="hbm_f50").xml
 
 
+def scapula_on_spine(out: Path) -> Path:
+    """Each scapula re-parented from the rib that carries it (rib 5, the deck's scapulothoracic
+    joint) to that rib's vertebra, the joint kept: the girdle no longer rides on a rib's free
+    costovertebral ball."""
+    import xml.etree.ElementTree as ET
+
+    root = ET.fromstring(_with_absolute_meshdir(MODEL.read_text()))
+    parent_of = {c: p for p in root.iter() for c in p}
+    bodies = {b.get("name"): b for b in root.iter("body")}
+    for side in "LR":
+        scapula = bodies[f"{side}UX_Scapula"]
+        rib = parent_of[scapula]
+        vertebra = bodies["T_T" + re.match(r"T_Rib(\d+)_", rib.get("name")).group(1)]
+        offset, b = np.zeros(3), rib  # body frames are world-aligned: positions add up
+        while b is not vertebra:
+            offset += np.array([float(x) for x in b.get("pos", "0 0 0").split()])
+            b = parent_of[b]
+        pos = np.array([float(x) for x in scapula.get("pos").split()]) + offset
+        rib.remove(scapula)
+        scapula.set("pos", " ".join(f"{x:.7g}" for x in pos))
+        vertebra.append(scapula)
+    path = out / "model.xml"
+    path.write_text(ET.tostring(root, encoding="unicode"))
+    return path
+
+
+def ac_welded(out: Path) -> Path:
+    xml, n = re.subn(r'\s*<joint name="Acromioclavicular_[LR]_\d+" type="ball" />', "", MODEL.read_text())
+    assert n == 2, f"expected 2 acromioclavicular balls, found {n}"
+    path = out / "model.xml"
+    path.write_text(_with_absolute_meshdir(xml))
+    return path
+
+
 def flex(out: Path) -> Path:
     from hbm_mujoco.convert import convert
 
@@ -101,6 +139,9 @@ VARIANTS = {
     "ribs_welded": ribs_welded,
     "stops_x10": stops_x10,
     "flex": flex,
+    "scapula_on_spine": scapula_on_spine,
+    "ac_welded": ac_welded,
+    "webbing_E_half": lambda out: (MODEL, {"webbing": Webbing(youngs_modulus=WEBBING_E / 2)}),
 }
 
 
@@ -113,9 +154,10 @@ def main() -> None:
     for name in args.variants:
         with tempfile.TemporaryDirectory() as tmp:
             tmp = Path(tmp)
-            model = VARIANTS[name](tmp)
+            made = VARIANTS[name](tmp)
+            model, options = made if isinstance(made, tuple) else (made, {})
             result = validate_task("frontal_sled", tmp / "run", iso=False, model=model, progress=False,
-                                   cache_dir=tmp / "cache")
+                                   cache_dir=tmp / "cache", **options)
             c = result["cora"]
             totals = "  ".join(f"{k} {v:.2f}" for k, v in c["totals"].items())
             print(f"{name:15s} CORA {totals}  grand total {c['grand_total']:.2f}", flush=True)
