@@ -150,12 +150,16 @@ def main() -> None:
 
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--variants", nargs="*", default=list(VARIANTS), choices=list(VARIANTS))
+    ap.add_argument("--belt-ends", choices=("off", "on"), default="off",
+                    help="the frontal sled's belt_end_compliance (default off: docs/validation's probe table was "
+                         "made before the SAFER belt ends; on: as the task runs now)")
     args = ap.parse_args()
     for name in args.variants:
         with tempfile.TemporaryDirectory() as tmp:
             tmp = Path(tmp)
             made = VARIANTS[name](tmp)
             model, options = made if isinstance(made, tuple) else (made, {})
+            options = {"belt_end_compliance": args.belt_ends == "on", **options}
             result = validate_task("frontal_sled", tmp / "run", iso=False, model=model, progress=False,
                                    cache_dir=tmp / "cache", **options)
             c = result["cora"]

@@ -17,6 +17,10 @@ made the frontal step 40 % slower (measured: 26-27.6 -> 15.9 ms wall per simulat
 peak equal to 0.1 mm, lap belt peak +1.2 %). Explicit is stable here: the stiffest belt on the
 lightest body it loads has omega * dt well below 2 at the tasks' 0.1 ms (``MAX_EXPLICIT_DT``).
 The knee springs of the frontal sled use the same mechanism (both ways, not tension-only).
+
+A belt can also give at its ends (``EndCompliance``: the frontal sled's SAFER retractor and anchor
+springs), in series with the webbing: then the force is F with L - L0 = F / k + deflection(F)
+(:func:`series_force`). That law is never stiffer than k, so the explicit stability bound holds.
 """
 
 from __future__ import annotations
@@ -97,16 +101,54 @@ def add_belt_tendon(spec: mujoco.MjSpec, name: str, sites: list[str], *, rgba=(0
 
 
 @dataclass(frozen=True)
+class EndCompliance:
+    """What a belt's ends give in series with its webbing: the deflection (m) at each force (N),
+    both increasing from (0, 0); rigid beyond the last point. Ends in series add their
+    deflections at equal force (``+``, on the same force points)."""
+
+    force: tuple[float, ...]
+    deflection: tuple[float, ...]
+
+    def __post_init__(self):
+        f, x = np.asarray(self.force, float), np.asarray(self.deflection, float)
+        if len(f) != len(x) or len(f) < 2 or f[0] != 0 or x[0] != 0 or np.any(np.diff(f) <= 0) \
+                or np.any(np.diff(x) < 0):
+            raise ValueError("EndCompliance: force and deflection must start at 0, force increasing, deflection "
+                             f"non-decreasing, same length; got {self.force}, {self.deflection}")
+
+    def __add__(self, other: "EndCompliance") -> "EndCompliance":
+        if other.force != self.force:
+            raise ValueError("EndCompliance: ends in series need the same force points")
+        return EndCompliance(self.force, tuple(a + b for a, b in zip(self.deflection, other.deflection)))
+
+
+# The SAFER set-up of Shaw et al. 2009 (SAFER HBM validation, SAFER_GS1_belt_V11.key; the task's source for
+# belt anchors, see the frontal sled), read from its curves:
+# - each anchored webbing end sits on a tension-only spring ("end stiffness" parts, curve "RIGHT ANCH END PART":
+#   1 kN at 9.6 mm, 2 kN at 12.8 mm, 3 kN at 14.08 mm, 8 kN at 16 mm, 20 kN at 17.6 mm);
+# - the D-ring end runs into a locked retractor (loading curve: 0.02 kN at 0, 1.1 kN at 1 mm of pull-out).
+# There the springs load inelastically (no spring-back on unloading); here they are elastic along that curve.
+_SAFER_FORCES = (0.0, 1e3, 2e3, 3e3, 8e3, 20e3)  # N
+SAFER_ANCHOR_END = EndCompliance(_SAFER_FORCES, (0.0, 9.6e-3, 12.8e-3, 14.08e-3, 16.0e-3, 17.6e-3))
+SAFER_RETRACTOR = EndCompliance((0.0, 20.0) + _SAFER_FORCES[1:],
+                                tuple(max(f - 20.0, 0.0) / 1.08e6 for f in (0.0, 20.0) + _SAFER_FORCES[1:]))
+
+
+@dataclass(frozen=True)
 class Restraint:
-    """A spring on a tendon applied through its motor: force -k (L - L0), tension-only or both ways."""
+    """A spring on a tendon applied through its motor: force k (L - L0), tension-only or both
+    ways; with ``end``, the webbing (k) in series with that end compliance."""
 
     tendon: int
     actuator: int
     tension_only: bool
+    end: EndCompliance | None = None
 
 
-def restraints_of(model: mujoco.MjModel, tendon_names, tension_only: bool) -> list[Restraint]:
-    return [Restraint(model.tendon(n).id, model.actuator(force_actuator_name(n)).id, tension_only)
+def restraints_of(model: mujoco.MjModel, tendon_names, tension_only: bool, ends=None) -> list[Restraint]:
+    """``ends``: tendon name -> EndCompliance, for the tendons whose ends give."""
+    ends = ends or {}
+    return [Restraint(model.tendon(n).id, model.actuator(force_actuator_name(n)).id, tension_only, ends.get(n))
             for n in tendon_names]
 
 
@@ -141,41 +183,74 @@ def tighten(model: mujoco.MjModel, data: mujoco.MjData, tendon_ids, webbing: Web
     return out
 
 
-def restraint_controls(lengths: np.ndarray, rest: np.ndarray, tension_only: np.ndarray) -> np.ndarray:
-    """The motors' controls: minus each spring's elongation (none while a belt is slack). Array
-    form, so one simulation (``restraint_ctrl``) and many at once (the sweep engines) share it."""
+def series_force(elongation, stiffness, end: EndCompliance) -> np.ndarray:
+    """Tension (N) of webbing of stiffness k (N/m) in series with ``end`` at a total elongation
+    e (m): the F with e = F / k + deflection(F); zero while slack. Arrays broadcast (one value a
+    simulation)."""
+    e, k = np.broadcast_arrays(np.asarray(elongation, float), np.asarray(stiffness, float))
+    f, x_end = np.asarray(end.force), np.asarray(end.deflection)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        x = f / k[..., None] + x_end  # the total elongation at each force point: increasing
+        j = np.clip((x <= e[..., None]).sum(-1) - 1, 0, len(f) - 2)
+        x0, x1 = np.take_along_axis(x, j[..., None], -1)[..., 0], np.take_along_axis(x, j[..., None] + 1, -1)[..., 0]
+        inside = f[j] + (f[j + 1] - f[j]) * (e - x0) / (x1 - x0)
+        beyond = f[-1] + k * (e - x[..., -1])  # the end rigid: the webbing alone
+    return np.where(e <= 0.0, 0.0, np.where(e > x[..., -1], beyond, inside))
+
+
+def restraint_controls(lengths: np.ndarray, rest: np.ndarray, tension_only: np.ndarray, gain=None,
+                       ends=None) -> np.ndarray:
+    """The motors' controls (the motor's force is gain x -control): minus each spring's elongation
+    (none while a belt is slack), or, for a restraint with an end compliance (``ends``, one entry
+    or None a restraint, along the last axis; ``gain``: the motors' gains, k), minus its series
+    force over k. Array form, so one simulation (``restraint_ctrl``) and many at once (the sweep
+    engines) share it."""
     e = np.asarray(lengths, float) - rest
-    return -np.where(tension_only, np.maximum(e, 0.0), e)
+    control = -np.where(tension_only, np.maximum(e, 0.0), e)
+    if ends is not None and any(end is not None for end in ends):
+        control = np.array(control, float)
+        k_all = np.broadcast_to(np.asarray(gain, float), np.shape(e))
+        for i, end in enumerate(ends):
+            if end is not None:
+                k = k_all[..., i]
+                control[..., i] = np.where(k > 0, -series_force(e[..., i], k, end) / np.where(k > 0, k, 1.0), 0.0)
+    return control
 
 
 @functools.lru_cache(maxsize=64)
-def _restraint_index(restraints: tuple) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """Tendon ids, actuator ids and tension-only flags of the restraints, as arrays (once per set:
-    these are read every physics step)."""
+def _restraint_index(restraints: tuple) -> tuple[np.ndarray, np.ndarray, np.ndarray, tuple | None]:
+    """Tendon ids, actuator ids, tension-only flags and end compliances (None when no restraint
+    has one) of the restraints, as arrays (once per set: these are read every physics step)."""
+    ends = tuple(r.end for r in restraints)
     return (np.array([r.tendon for r in restraints], int), np.array([r.actuator for r in restraints], int),
-            np.array([r.tension_only for r in restraints], bool))
+            np.array([r.tension_only for r in restraints], bool), ends if any(e is not None for e in ends) else None)
+
+
+def _controls(model, data, restraints):
+    tendons, actuators, one_sided, ends = _restraint_index(tuple(restraints))
+    gain = model.actuator_gainprm[actuators, 0] if ends is not None else None
+    return actuators, restraint_controls(data.ten_length[tendons], model.tendon_lengthspring[tendons, 1], one_sided,
+                                         gain, ends)
 
 
 def restraint_ctrl(model, data, restraints) -> None:
-    """Before a step: each restraint motor's control is minus the spring's elongation now."""
+    """Before a step: each restraint motor's control, from the spring's elongation now."""
     if len(restraints):
-        tendons, actuators, one_sided = _restraint_index(tuple(restraints))
-        data.ctrl[actuators] = restraint_controls(data.ten_length[tendons], model.tendon_lengthspring[tendons, 1],
-                                                  one_sided)
+        actuators, control = _controls(model, data, restraints)
+        data.ctrl[actuators] = control
 
 
 def tensions(model, data, restraints) -> np.ndarray:
     """:func:`tension` of several restraints at once (N), in their order."""
-    tendons, actuators, one_sided = _restraint_index(tuple(restraints))
-    control = restraint_controls(data.ten_length[tendons], model.tendon_lengthspring[tendons, 1], one_sided)
+    actuators, control = _controls(model, data, restraints)
     return -model.actuator_gainprm[actuators, 0] * control
 
 
 def tension(model, data, r: Restraint) -> float:
-    """Restraint force (N): stiffness times elongation (zero while a belt is slack), the force its
-    motor applies. ``model``/``data`` may be per-simulation views (the sweep engines)."""
-    control = restraint_controls(data.ten_length[r.tendon], model.tendon_lengthspring[r.tendon][1], r.tension_only)
-    return float(-model.actuator_gainprm[r.actuator][0] * control)
+    """Restraint force (N): stiffness times elongation, or the series law of an end compliance
+    (zero while a belt is slack), the force its motor applies. ``model``/``data`` may be
+    per-simulation views (the sweep engines)."""
+    return float(tensions(model, data, [r])[0])
 
 
 def belt_bodies(model: mujoco.MjModel, prefix: str, min_mass: float) -> np.ndarray:

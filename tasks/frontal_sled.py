@@ -4,7 +4,9 @@ Set-up as in the paper: rigid planar seat (seat pan and back), custom three-poin
 (47 mm x 1.25 mm webbing, E = 2.48 GPa), occupant rotated +10 deg about Y, shoulder anchor
 placed for a 27 deg belt angle, 200 N/mm springs from the patellae to the buck instead of
 knee bolster and foot rest. Friction from the SAFER HBM set-up of the same test: 0.7 on the
-seat pan, 0.05 on the seat back.
+seat pan, 0.05 on the seat back. The belt's ends as in that set-up too (``belt_end_compliance``):
+the D-ring end runs into a locked retractor, and the buckle end of the shoulder belt and both
+ends of the lap belt sit on anchor springs, in series with the webbing (``belts.SAFER_*``).
 
 Sequence: 500 ms of settling under gravity with global damping (the paper's pre-simulation;
 hands held at the lap), then the belt is tightened and the deceleration pulse is applied
@@ -47,6 +49,7 @@ class Config:
     belt_friction: float = 0.0  # the belt slides through its rings without friction
     webbing: belts.Webbing = field(default_factory=belts.Webbing)
     belt_slack: float = 0.0  # m added to the snug belt length
+    belt_end_compliance: bool = True  # SAFER set-up: retractor at the D-ring, anchor springs at the other ends
     knee_spring_n_per_mm: float = 200.0  # paper
     settle_damping: float = 20.0  # 1/s: global damping of the settling (v -= c v dt)
     cache_dir: str | Path | None = None  # settled states (default ~/.cache/hbm-mujoco)
@@ -107,7 +110,10 @@ class Scene(loadcase.TranslatingBuckScene):
         scale_joint_laws(self.model, cfg.joint_stiffness_scale)
         self.data.qpos[:] = qpos
         release_overlapping_head_chest(self.model, self.data)
-        self.knee_restraints = self.bind_restraints(self.model, [f"knee_spring_{s}" for s in ("left", "right")])
+        ends = ({"belt_upper_shoulder": belts.SAFER_RETRACTOR, "belt_lower_shoulder": belts.SAFER_ANCHOR_END,
+                 "belt_lap": belts.SAFER_ANCHOR_END + belts.SAFER_ANCHOR_END} if cfg.belt_end_compliance else None)
+        self.knee_restraints = self.bind_restraints(self.model, [f"knee_spring_{s}" for s in ("left", "right")],
+                                                    belt_ends=ends)
         self.knee_ids = [r.tendon for r in self.knee_restraints]
         self.bind_landmarks(self.model)
 

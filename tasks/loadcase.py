@@ -128,10 +128,11 @@ class Scene:
         if "head_cg" in self.sites:
             self.head_body = int(m.site(self.sites["head_cg"]).bodyid[0])
 
-    def bind_restraints(self, m, springs=()) -> list:
-        """The three-point belt's tension-only motors (``belt_restraints``, ``belt_ids``) and the
-        named two-way spring tendons; ``restraints`` holds all. Returns the springs' restraints."""
-        self.belt_restraints = restraints_of(m, BELT_TENDONS, tension_only=True)
+    def bind_restraints(self, m, springs=(), belt_ends=None) -> list:
+        """The three-point belt's tension-only motors (``belt_restraints``, ``belt_ids``; ``belt_ends``:
+        belt tendon -> its ends' EndCompliance) and the named two-way spring tendons; ``restraints``
+        holds all. Returns the springs' restraints."""
+        self.belt_restraints = restraints_of(m, BELT_TENDONS, tension_only=True, ends=belt_ends)
         self.belt_ids = [r.tendon for r in self.belt_restraints]
         two_way = restraints_of(m, springs, tension_only=False)
         self.restraints = self.belt_restraints + two_way
@@ -237,8 +238,8 @@ class TranslatingBuckScene(Scene):
         out["head_rot_y_rad"] = np.arctan2(Rh[:, 0, 2], Rh[:, 0, 0])
         gain = rows.get("actuator_gainprm", m.actuator_gainprm[None])
         for name, r in zip(BELT_TENDONS, self.belt_restraints):
-            control = restraint_controls(bound["ten_length"][:, r.tendon], m.tendon_lengthspring[r.tendon][1],
-                                         r.tension_only)
+            control = restraint_controls(bound["ten_length"][:, [r.tendon]], m.tendon_lengthspring[[r.tendon], 1],
+                                         [r.tension_only], gain[:, [r.actuator], 0], [r.end])[:, 0]
             out[f"{name}_force_n"] = -gain[:, r.actuator, 0] * control
         out["kinetic_energy_j"] = bound["energy"][:, 1]
         out["potential_energy_j"] = bound["energy"][:, 0]

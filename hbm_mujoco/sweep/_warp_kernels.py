@@ -6,13 +6,34 @@ import warp as wp
 @wp.kernel
 def restraint_ctrl(ten_length: wp.array2d(dtype=float), ten_velocity: wp.array2d(dtype=float),
                    tendon: wp.array(dtype=int), actuator: wp.array(dtype=int), rest: wp.array(dtype=float),
-                   tension_only: wp.array(dtype=int), lead: float, ctrl: wp.array2d(dtype=float)):
-    """``tasks.belts.restraint_ctrl`` for every world: minus each restraint's elongation, from the
-    tendon lengths extrapolated by ``lead`` seconds (a Warp step leaves the lengths its forward
-    pass computed, one step old: lead = dt; after a forward pass: lead = 0)."""
+                   tension_only: wp.array(dtype=int), gain: wp.array2d(dtype=float),
+                   end_force: wp.array2d(dtype=float), end_deflection: wp.array2d(dtype=float),
+                   end_points: wp.array(dtype=int), lead: float, ctrl: wp.array2d(dtype=float)):
+    """``tasks.belts.restraint_ctrl`` for every world: minus each restraint's elongation, or for a
+    restraint with an end compliance (``end_points`` > 0 points of force and deflection) minus its
+    series force over its gain (``tasks.belts.series_force``); from the tendon lengths
+    extrapolated by ``lead`` seconds (a Warp step leaves the lengths its forward pass computed,
+    one step old: lead = dt; after a forward pass: lead = 0)."""
     w, i = wp.tid()
     t = tendon[i]
     e = ten_length[w, t] + ten_velocity[w, t] * lead - rest[i]
     if tension_only[i] != 0:
         e = wp.max(e, 0.0)
-    ctrl[w, actuator[i]] = -e
+    c = -e
+    npt = end_points[i]
+    k = gain[w, i]
+    if npt > 1 and k > 0.0:
+        force = float(0.0)
+        if e > 0.0:
+            last = npt - 1
+            x_last = end_force[i, last] / k + end_deflection[i, last]
+            force = end_force[i, last] + k * (e - x_last)  # beyond the last point: the end rigid
+            done = int(0)
+            for j in range(1, npt):
+                x0 = end_force[i, j - 1] / k + end_deflection[i, j - 1]
+                x1 = end_force[i, j] / k + end_deflection[i, j]
+                if done == 0 and e <= x1:
+                    force = end_force[i, j - 1] + (end_force[i, j] - end_force[i, j - 1]) * (e - x0) / (x1 - x0)
+                    done = 1
+        c = -force / k
+    ctrl[w, actuator[i]] = c

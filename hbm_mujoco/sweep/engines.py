@@ -342,6 +342,9 @@ class BatchEngine(Engine):
             r_act = np.array([r.actuator for r in restraints], int)
             r_rest = np.array([m.tendon_lengthspring[r.tendon][1] for r in restraints])
             r_one_sided = np.array([r.tension_only for r in restraints], bool)
+            r_ends = [r.end for r in restraints]
+            gains = rows.get("actuator_gainprm", m.actuator_gainprm[None])  # (n or 1, nu, 10)
+            r_gain = np.broadcast_to(gains[:, r_act, 0], (n, len(restraints)))  # fixed during the run
 
         def sample(t):
             sims = np.nonzero(alive)[0]
@@ -361,7 +364,7 @@ class BatchEngine(Engine):
                 gravity[sims] = table[k, sims]
                 if len(restraints):
                     bound["ctrl"][np.ix_(sims, r_act)] = restraint_controls(bound["ten_length"][np.ix_(sims, r_ten)],
-                                                                            r_rest, r_one_sided)
+                                                                            r_rest, r_one_sided, r_gain[sims], r_ends)
             else:
                 for i in sims:
                     scenes[i].before_step(models[i], datas[i])

@@ -182,6 +182,20 @@ class WarpEngine(Engine):
                       wp.array(np.array([m.tendon_lengthspring[r.tendon][1] for r in rs], np.float32), dtype=float,
                                device=device),
                       wp.array(np.array([int(r.tension_only) for r in rs], np.int32), dtype=int, device=device)]
+            gains = rows.get("actuator_gainprm", m.actuator_gainprm[None])
+            acts = [r.actuator for r in rs]
+            npt = max([len(r.end.force) for r in rs if r.end is not None], default=1)
+            end_force, end_deflection = np.zeros((len(rs), npt), np.float32), np.zeros((len(rs), npt), np.float32)
+            end_points = np.zeros(len(rs), np.int32)
+            for i, r in enumerate(rs):
+                if r.end is not None:
+                    end_points[i] = len(r.end.force)
+                    end_force[i, :end_points[i]], end_deflection[i, :end_points[i]] = r.end.force, r.end.deflection
+            r_args += [wp.array(np.ascontiguousarray(np.broadcast_to(gains[:, acts, 0], (n, len(rs))), np.float32),
+                                dtype=float, device=device),
+                       wp.array(end_force, dtype=float, device=device),
+                       wp.array(end_deflection, dtype=float, device=device),
+                       wp.array(end_points, dtype=int, device=device)]
 
         def advance(lead: float) -> None:
             if r_args is not None:

@@ -56,25 +56,63 @@ def test_pulse_enters_as_the_inertial_load(sled):
     np.testing.assert_allclose(m.opt.gravity, [-a, 0, -9.81])
 
 
-def test_belt_force_is_elongation_times_stiffness(sled):
+# The SAFER set-up's belt ends (its curves "RIGHT ANCH END PART" and the retractor's loading curve), restated
+# here from that file: deflection (m) of one end at each force (N).
+ANCHOR_END = {0.0: 0.0, 1e3: 9.6e-3, 2e3: 12.8e-3, 3e3: 14.08e-3, 8e3: 16.0e-3, 20e3: 17.6e-3}
+BELT_SITES = {"belt_lap": ["belt_buckle", "belt_left_asis", "belt_right_asis", "belt_outboard"],
+              "belt_upper_shoulder": ["belt_d_ring", "belt_shoulder", "belt_chest"],
+              "belt_lower_shoulder": ["belt_chest", "belt_lower_chest", "belt_buckle"]}
+
+
+def _end_deflection(belt: str, force: float) -> float:
+    """What the belt's ends give at ``force`` (N), from the SAFER curves above (m)."""
+    anchor = float(np.interp(force, list(ANCHOR_END), list(ANCHOR_END.values())))
+    retractor = max(force - 20.0, 0.0) / 1.08e6  # 0.02 kN at 0, 1.1 kN at 1 mm
+    return {"belt_lap": 2 * anchor, "belt_lower_shoulder": anchor, "belt_upper_shoulder": retractor}[belt]
+
+
+def _path_length(m, d, sites):
+    pts = np.array([d.site_xpos[m.site(s).id] for s in sites])
+    return np.linalg.norm(np.diff(pts, axis=0), axis=1).sum()  # the path, measured independently
+
+
+def test_belt_force_follows_webbing_in_series_with_its_ends(sled):
+    """Elongation = force / (E A / L0) + what the ends give at that force (SAFER set-up)."""
     env, _ = sled
     m, d = env.physics.model, env.physics.data
     t, ch = env.task.channels.arrays()
     webbing_ea = 2.48e9 * 0.047 * 1.25e-3
-    for name, sites in (("belt_lap", ["belt_buckle", "belt_left_asis", "belt_right_asis", "belt_outboard"]),
-                        ("belt_upper_shoulder", ["belt_d_ring", "belt_shoulder", "belt_chest"])):
+    for name, sites in BELT_SITES.items():
         tendon = m.tendon(name).id
         rest = m.tendon_lengthspring[tendon][1]
-        pts = np.array([d.site_xpos[m.site(s).id] for s in sites])
-        length = np.linalg.norm(np.diff(pts, axis=0), axis=1).sum()  # the path, measured independently
         motor = m.actuator(f"force_{name}").id
-        assert m.actuator_gainprm[motor][0] == pytest.approx(webbing_ea / rest) and m.tendon_stiffness[tendon] == 0
-        expected = webbing_ea / rest * max(0.0, length - rest)
-        assert ch[f"{name}_force_n"][-1] == pytest.approx(expected, rel=1e-6)
+        k = webbing_ea / rest
+        assert m.actuator_gainprm[motor][0] == pytest.approx(k) and m.tendon_stiffness[tendon] == 0
+        force = ch[f"{name}_force_n"][-1]
+        elongation = _path_length(m, d, sites) - rest
+        assert elongation > 0 and force > 100.0, (name, elongation, force)  # loaded: the law is tested, not zero
+        assert force / k + _end_deflection(name, force) == pytest.approx(elongation, rel=1e-6)
+        assert force < k * elongation  # the ends give: less than the webbing alone
         # and that force is what acts on the occupant: the motor's force before the next step
         env.task.scene.before_step(m.ptr, d.ptr)
         mujoco.mj_forward(m.ptr, d.ptr)
-        assert -d.actuator_force[motor] == pytest.approx(expected, rel=1e-6)
+        assert -d.actuator_force[motor] == pytest.approx(force, rel=1e-6)
+
+
+def test_belt_force_is_elongation_times_stiffness_without_end_compliance(tmp_path):
+    env = tasks.load("frontal_sled", cache_dir=tmp_path, duration_ms=20.0, belt_end_compliance=False)
+    ts = env.reset()
+    while not ts.last():
+        ts = env.step(np.zeros(0))
+    m, d = env.physics.model, env.physics.data
+    t, ch = env.task.channels.arrays()
+    for name in ("belt_lap", "belt_upper_shoulder"):
+        tendon = m.tendon(name).id
+        rest = m.tendon_lengthspring[tendon][1]
+        k = 2.48e9 * 0.047 * 1.25e-3 / rest
+        expected = k * max(0.0, _path_length(m, d, BELT_SITES[name]) - rest)
+        assert expected > 100.0
+        assert ch[f"{name}_force_n"][-1] == pytest.approx(expected, rel=1e-6)
 
 
 def test_points_fixed_to_the_buck_stay_put(sled):
