@@ -183,10 +183,23 @@ def tighten(model: mujoco.MjModel, data: mujoco.MjData, tendon_ids, webbing: Web
     return out
 
 
+@functools.lru_cache(maxsize=256)
+def _breakpoints(end: EndCompliance, k: float) -> tuple[np.ndarray, np.ndarray]:
+    """The total elongation (m) at each force point of ``end`` (N) for webbing stiffness k."""
+    f = np.asarray(end.force, float)
+    return f / k + np.asarray(end.deflection, float), f
+
+
 def series_force(elongation, stiffness, end: EndCompliance) -> np.ndarray:
     """Tension (N) of webbing of stiffness k (N/m) in series with ``end`` at a total elongation
     e (m): the F with e = F / k + deflection(F); zero while slack. Arrays broadcast (one value a
     simulation)."""
+    if np.ndim(elongation) == 0 and np.ndim(stiffness) == 0:  # one simulation: every physics step, keep it cheap
+        e, k = float(elongation), float(stiffness)
+        x, f = _breakpoints(end, k)
+        if e <= 0.0:
+            return np.float64(0.0)
+        return np.float64(f[-1] + k * (e - x[-1]) if e > x[-1] else np.interp(e, x, f))
     e, k = np.broadcast_arrays(np.asarray(elongation, float), np.asarray(stiffness, float))
     f, x_end = np.asarray(end.force), np.asarray(end.deflection)
     with np.errstate(divide="ignore", invalid="ignore"):
@@ -211,8 +224,12 @@ def restraint_controls(lengths: np.ndarray, rest: np.ndarray, tension_only: np.n
         control = np.array(control, float)
         k_all = np.broadcast_to(np.asarray(gain, float), np.shape(e))
         for i, end in enumerate(ends):
-            if end is not None:
-                k = k_all[..., i]
+            if end is None:
+                continue
+            k = k_all[..., i]
+            if k.ndim == 0:  # one simulation
+                control[i] = -series_force(e[i], k, end) / k if k > 0 else 0.0
+            else:
                 control[..., i] = np.where(k > 0, -series_force(e[..., i], k, end) / np.where(k > 0, k, 1.0), 0.0)
     return control
 

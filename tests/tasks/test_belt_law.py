@@ -44,3 +44,11 @@ def test_restraint_controls_mix_linear_and_series():
     c = restraint_controls(lengths, rest, np.array([True, True]), gain, [SAFER_ANCHOR_END, None])
     np.testing.assert_allclose(c[:, 1], [-0.01, 0.0], atol=1e-12)  # linear, tension-only
     np.testing.assert_allclose(-c[:, 0] * 1e5, series_force(np.array([0.02, 0.03]), 1e5, SAFER_ANCHOR_END))
+
+
+def test_one_simulation_path_equals_the_array_path():
+    for e in (-0.01, 0.0, 0.001, 0.01, 0.02, 0.05, 0.3):
+        for k in (1e5, 3e5):
+            one = float(series_force(e, k, SAFER_ANCHOR_END))
+            many = float(series_force(np.array([e]), np.array([k]), SAFER_ANCHOR_END)[0])
+            assert one == pytest.approx(many, rel=1e-12, abs=1e-9)
