@@ -214,18 +214,24 @@ def world_vertices(model: mujoco.MjModel, data: mujoco.MjData, geom_ids) -> np.n
 
 @dataclass
 class Channels:
-    """Time series sampled at every physics step (SI; names carry their unit)."""
+    """Time series sampled at every physics step (SI; names carry their unit). Rows are kept as
+    they come (one list a step, the names once) and turned into columns by ``arrays``."""
 
     time: list = field(default_factory=list)
-    values: dict = field(default_factory=dict)
+    names: tuple = ()
+    rows: list = field(default_factory=list)
 
     def add(self, t: float, row: dict) -> None:
+        if not self.names:
+            self.names = tuple(row)
+        elif len(row) != len(self.names) or tuple(row) != self.names:
+            raise ValueError(f"channels changed at t = {t * 1e3:.2f} ms: {sorted(set(row) ^ set(self.names))}")
         self.time.append(t)
-        for k, v in row.items():
-            self.values.setdefault(k, []).append(float(v))
+        self.rows.append(list(row.values()))
 
     def arrays(self) -> tuple[np.ndarray, dict[str, np.ndarray]]:
-        return np.asarray(self.time), {k: np.asarray(v) for k, v in self.values.items()}
+        table = np.asarray(self.rows, float).reshape(len(self.rows), len(self.names))
+        return np.asarray(self.time), {k: table[:, j].copy() for j, k in enumerate(self.names)}
 
 
 @contextlib.contextmanager

@@ -278,7 +278,8 @@ class LoadCaseTask(base.Task):
         t, values = self._last if getattr(self, "_last", None) else (None, None)
         if t != physics.data.time:
             values = self.scene.channel_values(physics.model.ptr, physics.data.ptr)
-        return {k: np.array([v]) for k, v in values.items()}
+        row = np.fromiter(values.values(), float, len(values))  # one buffer a step, a view a channel
+        return {k: row[j:j + 1] for j, k in enumerate(values)}
 
     def get_reward(self, physics):
         return 0.0
