@@ -1,13 +1,16 @@
 """Seat belts as spatial tendons: webbing that slides through rings fixed on the body.
 
-The belt is a tension-only spring along a spatial tendon from the upper anchor (D-ring) over
-the shoulder and chest to the buckle, and from the buckle over the pelvis to the outboard
-anchor. Its path runs through sites placed on the occupant's outer flesh surface (shoulder,
-sternum, lower chest, both anterior superior iliac spines): the webbing slides through each
-of them without friction, and their bodies carry the belt load. Stiffness from the webbing:
-k = E * w * t / L0 (paper: w = 47 mm, t = 1.25 mm, E = 2.48 GPa). Since sliding is
-frictionless, the upper and lower shoulder portions carry the same tension (the paper
-measures both; here they are equal by construction).
+The belt is three tension-only springs along spatial tendons: the upper shoulder portion from
+the upper anchor (D-ring) over the shoulder to the chest, the lower shoulder portion from the
+chest to the buckle, and the lap portion from the buckle over the pelvis to the outboard anchor.
+Their paths run through sites placed on the occupant's outer flesh surface (shoulder, sternum,
+lower chest, both anterior superior iliac spines): the webbing slides through the rings inside a
+portion without friction, and their bodies carry the belt load. It does not pass from one portion
+to the next: the chest ring holds it, as the webbing's friction on the chest would, so the upper and
+lower shoulder portions carry their own tensions (the paper measures both). Measured: one tendon
+from the D-ring to the buckle, frictionless over the chest, lowered the frontal CORA grand total
+from 0.59 to 0.46. Stiffness from the webbing: k = E * w * t / L0 of each portion (paper:
+w = 47 mm, t = 1.25 mm, E = 2.48 GPa).
 
 The spring force k * max(0, L - L0) is applied explicitly, through a motor on the tendon
 (actuator ``force_<tendon>``, gain k, ctrl = -elongation set before every step by
