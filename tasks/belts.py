@@ -238,16 +238,17 @@ def restraint_controls(lengths: np.ndarray, rest: np.ndarray, tension_only: np.n
 
 
 @functools.lru_cache(maxsize=64)
-def _restraint_index(restraints: tuple) -> tuple[np.ndarray, np.ndarray, np.ndarray, tuple | None]:
+def restraint_index(restraints: tuple) -> tuple[np.ndarray, np.ndarray, np.ndarray, tuple | None]:
     """Tendon ids, actuator ids, tension-only flags and end compliances (None when no restraint
-    has one) of the restraints, as arrays (once per set: these are read every physics step)."""
+    has one) of the restraints, as arrays (once per set: these are read every physics step, by
+    one simulation here and by the sweep engines for many)."""
     ends = tuple(r.end for r in restraints)
     return (np.array([r.tendon for r in restraints], int), np.array([r.actuator for r in restraints], int),
             np.array([r.tension_only for r in restraints], bool), ends if any(e is not None for e in ends) else None)
 
 
 def _controls(model, data, restraints):
-    tendons, actuators, one_sided, ends = _restraint_index(tuple(restraints))
+    tendons, actuators, one_sided, ends = restraint_index(tuple(restraints))
     gain = model.actuator_gainprm[actuators, 0] if ends is not None else None
     return actuators, restraint_controls(data.ten_length[tendons], model.tendon_lengthspring[tendons, 1], one_sided,
                                          gain, ends)

@@ -224,7 +224,7 @@ class Channels:
     def add(self, t: float, row: dict) -> None:
         if not self.names:
             self.names = tuple(row)
-        elif len(row) != len(self.names) or tuple(row) != self.names:
+        elif tuple(row) != self.names:
             raise ValueError(f"channels changed at t = {t * 1e3:.2f} ms: {sorted(set(row) ^ set(self.names))}")
         self.time.append(t)
         self.rows.append(list(row.values()))
@@ -265,8 +265,8 @@ def check_state(model: mujoco.MjModel, data: mujoco.MjData, *, max_angular_speed
     warning = data.warning  # MjData's, or a sweep engine's per-simulation list of (lastinfo, number)
     counts = warning.number[_BAD_WARNINGS] if hasattr(warning, "number") else [warning[w].number for w in _BAD_WARNINGS]
     if any(counts):
-        for w in _BAD_WARNINGS.tolist():
-            if not data.warning[w].number:
+        for w, count in zip(_BAD_WARNINGS.tolist(), counts):
+            if not count:
                 continue
             dof = data.warning[w].lastinfo
             where = f"joint {model.joint(model.dof_jntid[dof]).name}" if 0 <= dof < model.nv else "unknown dof"

@@ -18,7 +18,7 @@ from dm_control import mujoco as dm_mujoco
 from dm_control.rl import control
 from dm_control.suite import base
 
-from .belts import BELT_TENDONS, restraint_controls, restraint_ctrl, restraints_of, tensions
+from .belts import BELT_TENDONS, restraint_controls, restraint_ctrl, restraint_index, restraints_of, tensions
 from .common import Channels, check_state, file_hash, model_path, occupant_spec, settle_cache_path
 
 GRAVITY = 9.81
@@ -236,11 +236,13 @@ class TranslatingBuckScene(Scene):
         out = {f"{c}_{axis}_m": delta[:, j, k] for j, c in enumerate(names) for k, axis in enumerate("xyz")}
         Rh = bound["xmat"][:, self.head_body].reshape(-1, 3, 3) @ self.ref_head.T
         out["head_rot_y_rad"] = np.arctan2(Rh[:, 0, 2], Rh[:, 0, 0])
-        gain = rows.get("actuator_gainprm", m.actuator_gainprm[None])
-        for name, r in zip(BELT_TENDONS, self.belt_restraints):
-            control = restraint_controls(bound["ten_length"][:, [r.tendon]], m.tendon_lengthspring[[r.tendon], 1],
-                                         [r.tension_only], gain[:, [r.actuator], 0], [r.end])[:, 0]
-            out[f"{name}_force_n"] = -gain[:, r.actuator, 0] * control
+        if self.belt_restraints:
+            tendons, actuators, one_sided, ends = restraint_index(tuple(self.belt_restraints))
+            gain = rows.get("actuator_gainprm", m.actuator_gainprm[None])[:, actuators, 0]
+            force = -gain * restraint_controls(bound["ten_length"][:, tendons], m.tendon_lengthspring[tendons, 1],
+                                               one_sided, gain, ends)
+            for j, name in enumerate(BELT_TENDONS):
+                out[f"{name}_force_n"] = force[:, j]
         out["kinetic_energy_j"] = bound["energy"][:, 1]
         out["potential_energy_j"] = bound["energy"][:, 0]
         return out

@@ -334,17 +334,15 @@ class BatchEngine(Engine):
         vector = self.vectorised and hasattr(scene, "gravity_table") and hasattr(scene, "channel_values_batch")
         dt = float(m.opt.timestep)
         if vector:
-            from hbm_mujoco.tasks.belts import restraint_controls
+            from hbm_mujoco.tasks.belts import restraint_controls, restraint_index
 
             table = gravity_tables(scenes, nstep, dt)
             restraints = list(getattr(scene, "restraints", []))
-            r_ten = np.array([r.tendon for r in restraints], int)
-            r_act = np.array([r.actuator for r in restraints], int)
-            r_rest = np.array([m.tendon_lengthspring[r.tendon][1] for r in restraints])
-            r_one_sided = np.array([r.tension_only for r in restraints], bool)
-            r_ends = [r.end for r in restraints]
-            gains = rows.get("actuator_gainprm", m.actuator_gainprm[None])  # (n or 1, nu, 10)
-            r_gain = np.broadcast_to(gains[:, r_act, 0], (n, len(restraints)))  # fixed during the run
+            if restraints:
+                r_ten, r_act, r_one_sided, r_ends = restraint_index(tuple(restraints))
+                r_rest = m.tendon_lengthspring[r_ten, 1]
+                gains = rows.get("actuator_gainprm", m.actuator_gainprm[None])  # (n or 1, nu, 10)
+                r_gain = np.broadcast_to(gains[:, r_act, 0], (n, len(restraints)))  # fixed during the run
 
         def sample(t):
             sims = np.nonzero(alive)[0]

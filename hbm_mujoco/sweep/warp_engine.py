@@ -177,13 +177,14 @@ class WarpEngine(Engine):
         device = gravity.device
         r_args = None
         if rs:
-            r_args = [wp.array(np.array([r.tendon for r in rs], np.int32), dtype=int, device=device),
-                      wp.array(np.array([r.actuator for r in rs], np.int32), dtype=int, device=device),
-                      wp.array(np.array([m.tendon_lengthspring[r.tendon][1] for r in rs], np.float32), dtype=float,
-                               device=device),
-                      wp.array(np.array([int(r.tension_only) for r in rs], np.int32), dtype=int, device=device)]
+            from hbm_mujoco.tasks.belts import restraint_index
+
+            tendons, acts, one_sided, _ = restraint_index(tuple(rs))
+            r_args = [wp.array(tendons.astype(np.int32), dtype=int, device=device),
+                      wp.array(acts.astype(np.int32), dtype=int, device=device),
+                      wp.array(m.tendon_lengthspring[tendons, 1].astype(np.float32), dtype=float, device=device),
+                      wp.array(one_sided.astype(np.int32), dtype=int, device=device)]
             gains = rows.get("actuator_gainprm", m.actuator_gainprm[None])
-            acts = [r.actuator for r in rs]
             npt = max([len(r.end.force) for r in rs if r.end is not None], default=1)
             end_force, end_deflection = np.zeros((len(rs), npt), np.float32), np.zeros((len(rs), npt), np.float32)
             end_points = np.zeros(len(rs), np.int32)
