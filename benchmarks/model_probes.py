@@ -19,11 +19,13 @@ Variants:
 - scapula_on_spine: each scapula's scapulothoracic joint on rib 5's vertebra (T5) instead of rib 5.
 - ac_welded: the acromioclavicular balls removed (clavicle and scapula one body).
 - webbing_E_half: the committed model with half the webbing modulus (task option ``webbing``).
+- clavicle_ring: the clavicles may carry the belt's rings (a patch of tasks/belts.py for the run).
 """
 
 from __future__ import annotations
 
 import argparse
+import contextlib
 import re
 import shutil
 import sys
@@ -125,6 +127,23 @@ def ac_welded(out: Path) -> Path:
     return path
 
 
+def clavicle_ring(out: Path):
+    """The committed model, with the clavicles allowed to carry belt rings (tasks/belts.py puts
+    them on torso bodies of at least 1 kg: the sternum); the ring lands on whichever surface is
+    outermost. A patch of the task code for this run, not a model change."""
+    from unittest import mock
+
+    from hbm_mujoco.tasks import belts
+
+    plain = belts.belt_bodies
+
+    def with_clavicles(model, prefix, min_mass):
+        ids = plain(model, prefix, min_mass)
+        return np.r_[ids, [model.body(n).id for n in ("RUX_Clavicle", "LUX_Clavicle")]] if prefix == "T_" else ids
+
+    return MODEL, {}, mock.patch.object(belts, "belt_bodies", with_clavicles)
+
+
 def flex(out: Path) -> Path:
     from hbm_mujoco.convert import convert
 
@@ -142,6 +161,7 @@ VARIANTS = {
     "scapula_on_spine": scapula_on_spine,
     "ac_welded": ac_welded,
     "webbing_E_half": lambda out: (MODEL, {"webbing": Webbing(youngs_modulus=WEBBING_E / 2)}),
+    "clavicle_ring": clavicle_ring,
 }
 
 
@@ -157,11 +177,13 @@ def main() -> None:
     for name in args.variants:
         with tempfile.TemporaryDirectory() as tmp:
             tmp = Path(tmp)
-            made = VARIANTS[name](tmp)
-            model, options = made if isinstance(made, tuple) else (made, {})
+            made = VARIANTS[name](tmp)  # a model, or (model, task options[, patch of the task code])
+            model, options, patch = (tuple(made) + (contextlib.nullcontext(),))[:3] if isinstance(made, tuple) \
+                else (made, {}, contextlib.nullcontext())
             options = {"belt_end_compliance": args.belt_ends == "on", **options}
-            result = validate_task("frontal_sled", tmp / "run", iso=False, model=model, progress=False,
-                                   cache_dir=tmp / "cache", **options)
+            with patch:
+                result = validate_task("frontal_sled", tmp / "run", iso=False, model=model, progress=False,
+                                       cache_dir=tmp / "cache", **options)
             c = result["cora"]
             totals = "  ".join(f"{k} {v:.2f}" for k, v in c["totals"].items())
             print(f"{name:15s} CORA {totals}  grand total {c['grand_total']:.2f}", flush=True)
