@@ -7,9 +7,9 @@ Their paths run through sites placed on the occupant's outer flesh surface (shou
 lower chest, both anterior superior iliac spines): the webbing slides through the rings inside a
 portion without friction, and their bodies carry the belt load. It does not pass from one portion
 to the next: the chest ring holds it, as the webbing's friction on the chest would, so the upper and
-lower shoulder portions carry their own tensions (the paper measures both). Measured: one tendon
-from the D-ring to the buckle, frictionless over the chest, lowered the frontal CORA grand total
-from 0.59 to 0.46. Stiffness from the webbing: k = E * w * t / L0 of each portion (paper:
+lower shoulder portions carry their own tensions (the paper measures both). A one-off probe (an
+edit not kept, so not reproducible from the repository) with one tendon from the D-ring to the
+buckle, frictionless over the chest, lowered the frontal CORA grand total from 0.59 to 0.46. Stiffness from the webbing: k = E * w * t / L0 of each portion (paper:
 w = 47 mm, t = 1.25 mm, E = 2.48 GPa).
 
 The spring force k * max(0, L - L0) is applied explicitly, through a motor on the tendon
