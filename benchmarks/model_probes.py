@@ -13,10 +13,12 @@ Variants:
 - cv_hinge_<k>: each costovertebral ball becomes a hinge about the rib neck axis (rib head to the
   centre-line point 21 mm along the rib: the costovertebral and costotransverse joints together),
   joint stiffness k N m/rad (0.87: J Biomech 2024, 163:111923, median ROM 13.2 deg at +/-0.1 N m).
+- cv_ball_<k>: each costovertebral ball kept, with an isotropic rotational spring of k N m/rad.
 - ribs_welded: the costovertebral joints removed (each rib welded to its vertebra).
 - stops_x10: the Table II joints' stop stiffness (ESPH/EST/ESPS cards of the deck) ten times.
 - flex: the deck converted with hbm_mujoco.assets.FLEX_CONVERSION.
 - scapula_on_spine: each scapula's scapulothoracic joint on rib 5's vertebra (T5) instead of rib 5.
+- loop_joint_hard: the loop-closing right sternoclavicular connect with a 0.2 ms time constant.
 - ac_welded: the acromioclavicular balls removed (clavicle and scapula one body).
 - webbing_E_half: the committed model with half the webbing modulus (task option ``webbing``).
 - clavicle_ring: the clavicles may carry the belt's rings (a patch of tasks/belts.py for the run).
@@ -71,6 +73,16 @@ def cv_hinge(k: float, out: Path) -> Path:
     return path
 
 
+def cv_ball(k: float, out: Path) -> Path:
+    """Each costovertebral ball kept, with an isotropic rotational spring of k N m/rad to the settled
+    pose (the deck has no stiffness for these joints; IRC-17-60 ref. [34] is not in the reference set)."""
+    xml, n = CV_BALL.subn(lambda m: f'<joint name="{m.group(1)}" type="ball" stiffness="{k:g}" />', MODEL.read_text())
+    assert n == 24, f"expected 24 costovertebral balls, found {n}"
+    path = out / "model.xml"
+    path.write_text(_with_absolute_meshdir(xml))
+    return path
+
+
 def ribs_welded(out: Path) -> Path:
     xml, n = re.subn(r'\s*' + CV_BALL.pattern, "", MODEL.read_text())
     assert n == 24, f"expected 24 costovertebral balls, found {n}"
@@ -119,6 +131,16 @@ def scapula_on_spine(out: Path) -> Path:
     return path
 
 
+def loop_joint_hard(out: Path) -> Path:
+    """The deck joint that closes the shoulder-girdle loop (the right sternoclavicular joint, a
+    ``connect``) with a 0.2 ms time constant instead of MuJoCo's default 20 ms."""
+    xml, n = re.subn(r'(<connect name="Sternoclavicular_R_\d+"[^/]*?)\s*/>', r'\1 solref="0.0002 1" />', MODEL.read_text())
+    assert n == 1, f"expected 1 loop-closing sternoclavicular connect, found {n}"
+    path = out / "model.xml"
+    path.write_text(_with_absolute_meshdir(xml))
+    return path
+
+
 def ac_welded(out: Path) -> Path:
     xml, n = re.subn(r'\s*<joint name="Acromioclavicular_[LR]_\d+" type="ball" />', "", MODEL.read_text())
     assert n == 2, f"expected 2 acromioclavicular balls, found {n}"
@@ -155,11 +177,14 @@ VARIANTS = {
     "cv_hinge_0.87": lambda out: cv_hinge(0.87, out),
     "cv_hinge_20": lambda out: cv_hinge(20.0, out),
     "cv_hinge_200": lambda out: cv_hinge(200.0, out),
+    "cv_ball_0.87": lambda out: cv_ball(0.87, out),
+    "cv_ball_10": lambda out: cv_ball(10.0, out),
     "ribs_welded": ribs_welded,
     "stops_x10": stops_x10,
     "flex": flex,
     "scapula_on_spine": scapula_on_spine,
     "ac_welded": ac_welded,
+    "loop_joint_hard": loop_joint_hard,
     "webbing_E_half": lambda out: (MODEL, {"webbing": Webbing(youngs_modulus=WEBBING_E / 2)}),
     "clavicle_ring": clavicle_ring,
 }
@@ -173,6 +198,8 @@ def main() -> None:
     ap.add_argument("--belt-ends", choices=("off", "on"), default="off",
                     help="the frontal sled's belt_end_compliance (default off: docs/validation's probe table was "
                          "made before the SAFER belt ends; on: as the task runs now)")
+    ap.add_argument("--detail", action="store_true",
+                    help="also print each site's X/Y/Z CORA and each channel's peak (mm), to see what a variant moved")
     args = ap.parse_args()
     for name in args.variants:
         with tempfile.TemporaryDirectory() as tmp:
@@ -187,6 +214,14 @@ def main() -> None:
             c = result["cora"]
             totals = "  ".join(f"{k} {v:.2f}" for k, v in c["totals"].items())
             print(f"{name:15s} CORA {totals}  grand total {c['grand_total']:.2f}", flush=True)
+            if args.detail:
+                from hbm_mujoco.io.channels import read_channels_csv
+
+                ch = read_channels_csv(tmp / "run" / "channels.csv")
+                for row in result["rows"]:
+                    v = np.asarray(ch[row["channel"]])
+                    print(f"    {row['channel']:22s} CORA {row['cora']:.2f}  peak {1e3 * v[np.argmax(np.abs(v))]:+7.0f} mm",
+                          flush=True)
 
 
 if __name__ == "__main__":

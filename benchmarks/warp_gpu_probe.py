@@ -7,14 +7,19 @@ settled state, the task's own per-step gravity (the buck pulse as inertial load)
 reference trajectory of the same steps, written here by
 
     python benchmarks/warp_gpu_probe.py --save frontal_sled 300      # -> .devw/ (git-ignored)
+    python benchmarks/warp_gpu_probe.py --save frontal_sled 300 FLEX.xml frontal_sled_flex   # a converted model
 
 and run there (warp-lang, mujoco-warp and the MuJoCo wheels on PYTHONPATH) as
 
     python benchmarks/warp_gpu_probe.py frontal_sled 300 1,256,1024,4096
+    python benchmarks/warp_gpu_probe.py frontal_sled 300 1024 --trace    # + where a step's GPU time goes
 
 It prints one JSON line per stage: put_model/put_data, kernel compile, the K-step replay in one
 world against the C reference (head CG and sacrum position, float32 vs float64), and the step
-rate of nworld copies (CUDA graph of one step, gravity updated between launches).
+rate of nworld copies (CUDA graph of one step, gravity updated between launches). With --trace, a
+second graph of the same step is captured under MuJoCo Warp's event tracer and its per-function GPU
+time (microseconds a batch step, nested as MuJoCo Warp's pipeline is) printed for each world count:
+the profile that says which part of the physics to make cheaper.
 """
 
 from __future__ import annotations
@@ -31,15 +36,18 @@ HERE = Path(__file__).resolve().parents[1]
 OUT_DIR = HERE / ".devw"
 
 
-def save(task: str, steps: int) -> None:
+def save(task: str, steps: int, model: str | None = None, name: str | None = None) -> None:
+    """Write the task's scene (on the embedded model, or on ``model``) as .devw/NAME.mjb/.npz."""
     import mujoco
 
     sys.path.insert(0, str(HERE))
     from hbm_mujoco.sweep.runner import build_scene
 
-    scene = build_scene(task, {})
+    scene = build_scene(task, {"model": model} if model else {})
     m = scene.model
     m.opt.enableflags &= ~int(mujoco.mjtEnableBit.mjENBL_ENERGY)
+    if m.nflex and m.opt.solver == mujoco.mjtSolver.mjSOL_NEWTON:  # as the sweep's Warp engine does on upload
+        m.opt.solver, m.opt.tolerance = mujoco.mjtSolver.mjSOL_CG, max(float(m.opt.tolerance), 1e-6)
     d = mujoco.MjData(m)
     scene.start_settled(m, d)
     sites = [m.site(scene.sites[c]).id for c in ("head_cg", "sacrum")]
@@ -52,10 +60,11 @@ def save(task: str, steps: int) -> None:
         track.append(d.site_xpos[sites].copy())
     OUT_DIR.mkdir(exist_ok=True)
     scene.start(m, d)
-    mujoco.mj_saveModel(m, str(OUT_DIR / f"{task}.mjb"))
-    np.savez(OUT_DIR / f"{task}.npz", qpos=scene.settled_qpos, qvel=scene.settled_qvel, gravity=np.array(gravity),
+    name = name or task
+    mujoco.mj_saveModel(m, str(OUT_DIR / f"{name}.mjb"))
+    np.savez(OUT_DIR / f"{name}.npz", qpos=scene.settled_qpos, qvel=scene.settled_qvel, gravity=np.array(gravity),
              track=np.array(track), sites=np.array(sites), gravity0=m.opt.gravity.copy(), ctrl=np.array(ctrl))
-    print(f"saved {OUT_DIR / task}.mjb/.npz: nv {m.nv}, ngeom {m.ngeom}, ntendon {m.ntendon}, {steps} steps")
+    print(f"saved {OUT_DIR / name}.mjb/.npz: nflex {m.nflex}, solver {m.opt.solver}, nv {m.nv}, ngeom {m.ngeom}, ntendon {m.ntendon}, {steps} steps")
 
 
 def emit(record: dict) -> None:
@@ -66,7 +75,27 @@ def emit(record: dict) -> None:
             f.write(json.dumps(record) + "\n")
 
 
-def probe(task: str, steps: int, worlds: list[int]) -> None:
+def flatten_trace(trace: dict, reps: int, prefix: str = "") -> dict[str, float]:
+    """MuJoCo Warp's event trace ({name: (times in ms, sub-trace)}) as {"a.b.c": us per launch}."""
+    out = {}
+    for name, (times, sub) in trace.items():
+        out[prefix + name] = round(1e3 * sum(times) / reps, 2)
+        out.update(flatten_trace(sub, reps, prefix + name + "."))
+    return out
+
+
+def sum_trace(a: dict, b: dict) -> dict:
+    out = dict(a)
+    for name, (times, sub) in b.items():
+        if name in out:
+            t0, s0 = out[name]
+            out[name] = ([x + y for x, y in zip(t0, times)], sum_trace(s0, sub))
+        else:
+            out[name] = (list(times), sub)
+    return out
+
+
+def probe(task: str, steps: int, worlds: list[int], trace: bool = False) -> None:
     """Replay ``steps`` (at most the saved number) in one world, then time ``worlds``."""
     import mujoco
     import warp as wp
@@ -144,12 +173,25 @@ def probe(task: str, steps: int, worlds: list[int]) -> None:
             q = dw.qpos.numpy()
             emit({"task": task, "nworld": n, "env_steps_per_s": round(reps * n / wall, 1),
                   "ms_per_batch_step": round(wall / reps * 1e3, 3), "nan_worlds": int((~np.isfinite(q).all(axis=1)).sum())})
+            if trace:
+                from mujoco_warp._src import warp_util
+
+                total, reps = {}, 20
+                with warp_util.EventTracer(enabled=True) as tracer:
+                    with wp.ScopedCapture() as cap_traced:
+                        mjw.step(mw, dw)
+                    for _ in range(reps):
+                        set_gravity(saved["gravity"][steps // 2])
+                        wp.capture_launch(cap_traced.graph)
+                        wp.synchronize()
+                        total = sum_trace(total, tracer.trace())
+                emit({"task": task, "nworld": n, "trace_us_per_batch_step": flatten_trace(total, reps)})
         except Exception as e:
             emit({"task": task, "nworld": n, "error": f"{type(e).__name__}: {e}"[:400]})
 
 
 if __name__ == "__main__":
-    if sys.argv[1] == "--save":
-        save(sys.argv[2], int(sys.argv[3]))
+    if sys.argv[1] == "--save":  # --save TASK STEPS [MODEL_XML NAME]: e.g. a flex conversion as frontal_sled_flex
+        save(sys.argv[2], int(sys.argv[3]), *sys.argv[4:6])
     else:
-        probe(sys.argv[1], int(sys.argv[2]), [int(x) for x in sys.argv[3].split(",")])
+        probe(sys.argv[1], int(sys.argv[2]), [int(x) for x in sys.argv[3].split(",")], trace="--trace" in sys.argv)

@@ -140,7 +140,8 @@ def build_parser() -> argparse.ArgumentParser:
     conv.add_argument("--name", help="model name and XML file name (default: the deck file name)")
     conv.add_argument("--units", default="mm-ms-kg-kN", help="unit system of the deck (default mm-ms-kg-kN)")
     conv.add_argument("--mesh-dir", type=Path, help="write meshes here instead of OUT/meshes")
-    conv.add_argument("--root", help="name of the root body (default: the heaviest pelvis body)")
+    conv.add_argument("--root", help="name of the root body (default: the heaviest pelvis body, unless another body's "
+                      "tree factorises at least 2x cheaper: for the F50, mid-thorax)")
     conv.add_argument("--allow-missing-includes", action="store_true", help="convert a deck with missing includes")
     conv.add_argument("--soft-tissue", choices=("lumped", "flex"), default="lumped",
                       help="deformable parts lumped onto their bones (default) or as MuJoCo flex pinned to them")

@@ -15,56 +15,6 @@
     </default>
   </default>
   <asset>
-    <mesh name="P_Sacrum_bone" file="P_Sacrum_bone.stl" />
-    <mesh name="P_Sacrum_flesh" file="P_Sacrum_flesh.stl" />
-    <mesh name="LLX_Femur_bone" file="LLX_Femur_bone.stl" />
-    <mesh name="LLX_Femur_flesh" file="LLX_Femur_flesh.stl" />
-    <mesh name="LLX_Tibia_bone" file="LLX_Tibia_bone.stl" />
-    <mesh name="LLX_Tibia_flesh" file="LLX_Tibia_flesh.stl" />
-    <mesh name="RLX_Femur_bone" file="RLX_Femur_bone.stl" />
-    <mesh name="RLX_Femur_flesh" file="RLX_Femur_flesh.stl" />
-    <mesh name="RLX_Tibia_bone" file="RLX_Tibia_bone.stl" />
-    <mesh name="RLX_Tibia_flesh" file="RLX_Tibia_flesh.stl" />
-    <mesh name="T_L5_bone" file="T_L5_bone.stl" />
-    <mesh name="T_L5_flesh" file="T_L5_flesh.stl" />
-    <mesh name="T_L4_bone" file="T_L4_bone.stl" />
-    <mesh name="T_L4_flesh" file="T_L4_flesh.stl" />
-    <mesh name="T_L3_bone" file="T_L3_bone.stl" />
-    <mesh name="T_L3_flesh" file="T_L3_flesh.stl" />
-    <mesh name="T_L2_bone" file="T_L2_bone.stl" />
-    <mesh name="T_L2_flesh" file="T_L2_flesh.stl" />
-    <mesh name="T_L1_bone" file="T_L1_bone.stl" />
-    <mesh name="T_L1_flesh" file="T_L1_flesh.stl" />
-    <mesh name="T_T12_bone" file="T_T12_bone.stl" />
-    <mesh name="T_T12_flesh" file="T_T12_flesh.stl" />
-    <mesh name="T_Rib12_L_bone" file="T_Rib12_L_bone.stl" />
-    <mesh name="T_Rib12_L_flesh" file="T_Rib12_L_flesh.stl" />
-    <mesh name="T_Rib12_R_bone" file="T_Rib12_R_bone.stl" />
-    <mesh name="T_Rib12_R_flesh" file="T_Rib12_R_flesh.stl" />
-    <mesh name="T_T11_bone" file="T_T11_bone.stl" />
-    <mesh name="T_T11_flesh" file="T_T11_flesh.stl" />
-    <mesh name="T_Rib11_L_bone" file="T_Rib11_L_bone.stl" />
-    <mesh name="T_Rib11_L_flesh" file="T_Rib11_L_flesh.stl" />
-    <mesh name="T_Rib11_R_bone" file="T_Rib11_R_bone.stl" />
-    <mesh name="T_Rib11_R_flesh" file="T_Rib11_R_flesh.stl" />
-    <mesh name="T_T10_bone" file="T_T10_bone.stl" />
-    <mesh name="T_T10_flesh" file="T_T10_flesh.stl" />
-    <mesh name="T_Rib10_L_bone" file="T_Rib10_L_bone.stl" />
-    <mesh name="T_Rib10_L_flesh" file="T_Rib10_L_flesh.stl" />
-    <mesh name="T_Rib10_R_bone" file="T_Rib10_R_bone.stl" />
-    <mesh name="T_Rib10_R_flesh" file="T_Rib10_R_flesh.stl" />
-    <mesh name="T_T9_bone" file="T_T9_bone.stl" />
-    <mesh name="T_T9_flesh" file="T_T9_flesh.stl" />
-    <mesh name="T_Rib9_L_bone" file="T_Rib9_L_bone.stl" />
-    <mesh name="T_Rib9_L_flesh" file="T_Rib9_L_flesh.stl" />
-    <mesh name="T_Rib9_R_bone" file="T_Rib9_R_bone.stl" />
-    <mesh name="T_Rib9_R_flesh" file="T_Rib9_R_flesh.stl" />
-    <mesh name="T_T8_bone" file="T_T8_bone.stl" />
-    <mesh name="T_T8_flesh" file="T_T8_flesh.stl" />
-    <mesh name="T_Rib8_L_bone" file="T_Rib8_L_bone.stl" />
-    <mesh name="T_Rib8_L_flesh" file="T_Rib8_L_flesh.stl" />
-    <mesh name="T_Rib8_R_bone" file="T_Rib8_R_bone.stl" />
-    <mesh name="T_Rib8_R_flesh" file="T_Rib8_R_flesh.stl" />
     <mesh name="T_T7_bone" file="T_T7_bone.stl" />
     <mesh name="T_T7_flesh" file="T_T7_flesh.stl" />
     <mesh name="T_Rib7_L_bone" file="T_Rib7_L_bone.stl" />
@@ -141,524 +91,562 @@
     <mesh name="T_Rib1_L_flesh" file="T_Rib1_L_flesh.stl" />
     <mesh name="T_Rib1_R_bone" file="T_Rib1_R_bone.stl" />
     <mesh name="T_Rib1_R_flesh" file="T_Rib1_R_flesh.stl" />
+    <mesh name="T_T8_bone" file="T_T8_bone.stl" />
+    <mesh name="T_T8_flesh" file="T_T8_flesh.stl" />
+    <mesh name="T_Rib8_L_bone" file="T_Rib8_L_bone.stl" />
+    <mesh name="T_Rib8_L_flesh" file="T_Rib8_L_flesh.stl" />
+    <mesh name="T_Rib8_R_bone" file="T_Rib8_R_bone.stl" />
+    <mesh name="T_Rib8_R_flesh" file="T_Rib8_R_flesh.stl" />
+    <mesh name="T_T9_bone" file="T_T9_bone.stl" />
+    <mesh name="T_T9_flesh" file="T_T9_flesh.stl" />
+    <mesh name="T_Rib9_L_bone" file="T_Rib9_L_bone.stl" />
+    <mesh name="T_Rib9_L_flesh" file="T_Rib9_L_flesh.stl" />
+    <mesh name="T_Rib9_R_bone" file="T_Rib9_R_bone.stl" />
+    <mesh name="T_Rib9_R_flesh" file="T_Rib9_R_flesh.stl" />
+    <mesh name="T_T10_bone" file="T_T10_bone.stl" />
+    <mesh name="T_T10_flesh" file="T_T10_flesh.stl" />
+    <mesh name="T_Rib10_L_bone" file="T_Rib10_L_bone.stl" />
+    <mesh name="T_Rib10_L_flesh" file="T_Rib10_L_flesh.stl" />
+    <mesh name="T_Rib10_R_bone" file="T_Rib10_R_bone.stl" />
+    <mesh name="T_Rib10_R_flesh" file="T_Rib10_R_flesh.stl" />
+    <mesh name="T_T11_bone" file="T_T11_bone.stl" />
+    <mesh name="T_T11_flesh" file="T_T11_flesh.stl" />
+    <mesh name="T_Rib11_L_bone" file="T_Rib11_L_bone.stl" />
+    <mesh name="T_Rib11_L_flesh" file="T_Rib11_L_flesh.stl" />
+    <mesh name="T_Rib11_R_bone" file="T_Rib11_R_bone.stl" />
+    <mesh name="T_Rib11_R_flesh" file="T_Rib11_R_flesh.stl" />
+    <mesh name="T_T12_bone" file="T_T12_bone.stl" />
+    <mesh name="T_T12_flesh" file="T_T12_flesh.stl" />
+    <mesh name="T_L1_bone" file="T_L1_bone.stl" />
+    <mesh name="T_L1_flesh" file="T_L1_flesh.stl" />
+    <mesh name="T_L2_bone" file="T_L2_bone.stl" />
+    <mesh name="T_L2_flesh" file="T_L2_flesh.stl" />
+    <mesh name="T_L3_bone" file="T_L3_bone.stl" />
+    <mesh name="T_L3_flesh" file="T_L3_flesh.stl" />
+    <mesh name="T_L4_bone" file="T_L4_bone.stl" />
+    <mesh name="T_L4_flesh" file="T_L4_flesh.stl" />
+    <mesh name="T_L5_bone" file="T_L5_bone.stl" />
+    <mesh name="T_L5_flesh" file="T_L5_flesh.stl" />
+    <mesh name="P_Sacrum_bone" file="P_Sacrum_bone.stl" />
+    <mesh name="P_Sacrum_flesh" file="P_Sacrum_flesh.stl" />
+    <mesh name="LLX_Femur_bone" file="LLX_Femur_bone.stl" />
+    <mesh name="LLX_Femur_flesh" file="LLX_Femur_flesh.stl" />
+    <mesh name="LLX_Tibia_bone" file="LLX_Tibia_bone.stl" />
+    <mesh name="LLX_Tibia_flesh" file="LLX_Tibia_flesh.stl" />
+    <mesh name="RLX_Femur_bone" file="RLX_Femur_bone.stl" />
+    <mesh name="RLX_Femur_flesh" file="RLX_Femur_flesh.stl" />
+    <mesh name="RLX_Tibia_bone" file="RLX_Tibia_bone.stl" />
+    <mesh name="RLX_Tibia_flesh" file="RLX_Tibia_flesh.stl" />
+    <mesh name="T_Rib12_L_bone" file="T_Rib12_L_bone.stl" />
+    <mesh name="T_Rib12_L_flesh" file="T_Rib12_L_flesh.stl" />
+    <mesh name="T_Rib12_R_bone" file="T_Rib12_R_bone.stl" />
+    <mesh name="T_Rib12_R_flesh" file="T_Rib12_R_flesh.stl" />
   </asset>
   <worldbody>
-    <body name="P_Sacrum" pos="-0.022528968 0.000315361738 0.0239361455" childclass="occupant">
-      <inertial pos="0 0 0" mass="12.0848729" fullinertia="0.150661811 0.104203217 0.138240444 0.00012183782 -0.00277375805 -0.000765815868" />
+    <body name="T_T7" pos="-0.199203022 -0.00166220559 0.347437795" childclass="occupant">
+      <inertial pos="0 0 0" mass="0.178319902" fullinertia="0.000189782835 0.000187907333 0.000271267608 1.98671146e-05 -3.20832433e-05 1.9904288e-06" />
       <freejoint name="root" />
-      <geom class="bone" name="P_Sacrum_bone" mesh="P_Sacrum_bone" />
-      <geom class="flesh" name="P_Sacrum_flesh" mesh="P_Sacrum_flesh" />
-      <site class="landmark" name="LM_SACRUM" pos="-0.075880332 -0.000315361738 0.0149175545" />
-      <site class="landmark" name="LM_H_POINT" pos="0.022528968 -0.000315361738 -0.0239361455" />
-      <site class="landmark" name="LM_H_POINT_L" pos="0.022528968 0.0836846383 -0.0239361455" />
-      <site class="landmark" name="LM_ASIS_L" pos="0.048326568 0.116684638 0.0575161545" />
-      <site class="landmark" name="LM_H_POINT_R" pos="0.022528968 -0.0843153617 -0.0239361455" />
-      <site class="landmark" name="LM_ASIS_R" pos="0.048326568 -0.117315362 0.0575161545" />
-      <body name="LLX_Femur" pos="0.022528968 0.0836846383 -0.0239361455" childclass="occupant">
-        <inertial pos="0.171779253 0.0198520214 0.0247689505" mass="7.09632907" fullinertia="0.0326273242 0.105324618 0.104920092 0.0174988743 -0.0183589731 0.00467840372" />
-        <joint name="Hip_L_9900001_x" type="hinge" axis="0 -1 0" limited="true" range="-1.83259571 0.680678408" solimplimit="0.9 0.9 0.001 0.5 2" solreflimit="-121.16235 -22.0147541" />
-        <joint name="Hip_L_9900001_y" type="hinge" axis="0.965925867 0 0.258818893" limited="true" range="-0.558505361 0.785398163" solimplimit="0.9 0.9 0.001 0.5 2" solreflimit="-127.384406 -22.5729401" />
-        <joint name="Hip_L_9900001_z" type="hinge" axis="-0.258818893 0 0.965925867" limited="true" range="-0.558505361 0.610865238" solimplimit="0.9 0.9 0.001 0.5 2" solreflimit="-74.4645056 -17.2585637" />
-        <geom class="bone" name="LLX_Femur_bone" mesh="LLX_Femur_bone" />
-        <geom class="flesh" name="LLX_Femur_flesh" mesh="LLX_Femur_flesh" />
-        <site class="landmark" name="LM_PATELLA_L" pos="0.3711238 0.0086514 0.1045937" />
-        <site class="landmark" name="LM_KNEE_JC_L" pos="0.3485285 0.007998 0.061455" />
-        <body name="LLX_Tibia" pos="0.3485285 0.007998 0.061455" childclass="occupant">
-          <inertial pos="0.143324142 0.00590940657 -0.197490669" mass="3.79017692" fullinertia="0.0616221273 0.0936044405 0.0371902952 -0.000822171429 0.0410633526 0.000913564597" />
-          <joint name="Knee_L_9900002" type="hinge" axis="0 1 0" limited="true" range="-1.13446401 1.20427718" solimplimit="0.9 0.9 0.001 0.5 2" solreflimit="-78.3395198 -17.701923" />
-          <geom class="bone" name="LLX_Tibia_bone" mesh="LLX_Tibia_bone" />
-          <geom class="flesh" name="LLX_Tibia_flesh" mesh="LLX_Tibia_flesh" />
-          <site class="landmark" name="LM_ANKLE_JC_L" pos="0.241644 0.0059993 -0.3451035" />
+      <geom class="bone" name="T_T7_bone" mesh="T_T7_bone" />
+      <geom class="flesh" name="T_T7_flesh" mesh="T_T7_flesh" />
+      <body name="T_Rib7_L" pos="0.0258098222 0.0171622056 0.0176239048" childclass="occupant">
+        <inertial pos="0.0543169871 0.0823816471 -0.00762438526" mass="0.333062368" fullinertia="0.000391380074 0.00115564321 0.00135767167 -8.4151302e-05 -0.00011411758 -2.7564461e-05" />
+        <joint name="Costovertebral_T7_L_3900013" type="ball" />
+        <geom class="bone" name="T_Rib7_L_bone" mesh="T_Rib7_L_bone" />
+        <geom class="flesh" name="T_Rib7_L_flesh" mesh="T_Rib7_L_flesh" />
+      </body>
+      <body name="T_Rib7_R" pos="0.0258098222 -0.0138377944 0.0176239048" childclass="occupant">
+        <inertial pos="0.0540713834 -0.0832158557 -0.0061834551" mass="0.326901082" fullinertia="0.000372230271 0.00115559434 0.00135340215 9.31269728e-05 -0.000107783222 1.39805151e-05" />
+        <joint name="Costovertebral_T7_R_3900014" type="ball" />
+        <geom class="bone" name="T_Rib7_R_bone" mesh="T_Rib7_R_bone" />
+        <geom class="flesh" name="T_Rib7_R_flesh" mesh="T_Rib7_R_flesh" />
+      </body>
+      <body name="T_T6" pos="0.0263482222 0.00166220559 0.0252739048" childclass="occupant">
+        <inertial pos="-0.0190654618 -0.000289858491 0.00357263485" mass="0.105293518" fullinertia="5.50646215e-05 0.000114275788 0.000127648832 3.15441081e-06 -3.1647359e-05 -3.87895143e-06" />
+        <joint name="T_J_T6-T7_3800011_tr" type="slide" axis="-0.215669223 0 0.97646648" />
+        <joint name="T_J_T6-T7_3800011_ts" type="slide" axis="0.97646648 0 0.215669223" />
+        <joint name="T_J_T6-T7_3800011_tt" type="slide" axis="0 1 0" />
+        <joint name="T_J_T6-T7_3800011_rr" type="hinge" axis="-0.215669223 0 0.97646648" />
+        <joint name="T_J_T6-T7_3800011_rs" type="hinge" axis="0.97646648 0 0.215669223" />
+        <joint name="T_J_T6-T7_3800011_rt" type="hinge" axis="0 1 0" />
+        <geom class="bone" name="T_T6_bone" mesh="T_T6_bone" />
+        <geom class="flesh" name="T_T6_flesh" mesh="T_T6_flesh" />
+        <body name="T_Rib6_L" pos="-0.0053959 0.015 0.0143422" childclass="occupant">
+          <inertial pos="0.0743425388 0.0825304396 -0.00689623826" mass="0.263888319" fullinertia="0.000330499566 0.000714906307 0.00088719271 9.38725306e-06 -0.000132709082 -1.72189586e-05" />
+          <joint name="Costovertebral_T6_L_3900011" type="ball" />
+          <geom class="bone" name="T_Rib6_L_bone" mesh="T_Rib6_L_bone" />
+          <geom class="flesh" name="T_Rib6_L_flesh" mesh="T_Rib6_L_flesh" />
+        </body>
+        <body name="T_Rib6_R" pos="-0.0053959 -0.015 0.0143422" childclass="occupant">
+          <inertial pos="0.0736382017 -0.0830014761 -0.00561217883" mass="0.259977857" fullinertia="0.000322423252 0.000724243464 0.000899380208 -1.00313472e-06 -0.00012036162 7.99812012e-06" />
+          <joint name="Costovertebral_T6_R_3900012" type="ball" />
+          <geom class="bone" name="T_Rib6_R_bone" mesh="T_Rib6_R_bone" />
+          <geom class="flesh" name="T_Rib6_R_flesh" mesh="T_Rib6_R_flesh" />
+        </body>
+        <body name="T_T5" pos="-0.0043745 0 0.0221216" childclass="occupant">
+          <inertial pos="-0.0241370357 -0.00191034195 0.00392636558" mass="0.0926723142" fullinertia="8.46282734e-05 8.22648367e-05 0.000136078056 7.89651305e-06 -2.34566223e-05 -1.94433415e-06" />
+          <joint name="T_J_T5-T6_3800012_tr" type="slide" axis="-0.172279664 0 0.985048079" />
+          <joint name="T_J_T5-T6_3800012_ts" type="slide" axis="0.985048079 0 0.172279664" />
+          <joint name="T_J_T5-T6_3800012_tt" type="slide" axis="0 1 0" />
+          <joint name="T_J_T5-T6_3800012_rr" type="hinge" axis="-0.172279664 0 0.985048079" />
+          <joint name="T_J_T5-T6_3800012_rs" type="hinge" axis="0.985048079 0 0.172279664" />
+          <joint name="T_J_T5-T6_3800012_rt" type="hinge" axis="0 1 0" />
+          <geom class="bone" name="T_T5_bone" mesh="T_T5_bone" />
+          <geom class="flesh" name="T_T5_flesh" mesh="T_T5_flesh" />
+          <body name="T_Rib5_L" pos="-0.0049129 0.0145 0.0144715" childclass="occupant">
+            <inertial pos="0.0634575343 0.0783360146 -0.00185877211" mass="0.449462465" fullinertia="0.000532956215 0.00149685587 0.0017058387 2.64044001e-05 -0.000232100862 -4.79360872e-06" />
+            <joint name="Costovertebral_T5_L_3900009" type="ball" />
+            <geom class="bone" name="T_Rib5_L_bone" mesh="T_Rib5_L_bone" />
+            <geom class="flesh" name="T_Rib5_L_flesh" mesh="T_Rib5_L_flesh" />
+            <body name="LUX_Scapula" pos="-0.0123098 0.0529788 -0.011484" childclass="occupant">
+              <inertial pos="0.000426601421 0.0352428544 0.0320606067" mass="0.46131741" fullinertia="0.00169404551 0.00164080525 0.00125997255 -0.000393786539 -0.000285423619 -0.00027189119" />
+              <joint name="Scapulothoracic_L_7900003_x" type="hinge" axis="0.343111226 0.333191191 -0.878213139" limited="true" range="-0.523598776 0.523598776" solimplimit="0.9 0.9 0.001 0.5 2" solreflimit="-4140.15949 -128.688142" />
+              <joint name="Scapulothoracic_L_7900003_y" type="hinge" axis="-0.837552737 0.531751852 -0.125480603" limited="true" range="-0.305432619 0.305432619" solimplimit="0.9 0.9 0.001 0.5 2" solreflimit="-7134.10989 -168.92732" />
+              <joint name="Scapulothoracic_L_7900003_z" type="hinge" axis="0.425182431 0.778603621 0.461515224" limited="true" range="-0.174532925 0.174532925" solimplimit="0.9 0.9 0.001 0.5 2" solreflimit="-14671.5863 -242.252647" />
+              <geom class="bone" name="LUX_Scapula_bone" mesh="LUX_Scapula_bone" />
+              <geom class="flesh" name="LUX_Scapula_flesh" mesh="LUX_Scapula_flesh" />
+              <site class="landmark" name="LM_ACROMION_L" pos="0.0205727 0.1005212 0.1042848" />
+              <body name="LUX_Clavicle" pos="0.0201938 0.0925212 0.0979716" childclass="occupant">
+                <inertial pos="0.0520245534 -0.0839508701 -0.00573733483" mass="0.18244138" fullinertia="0.000409354011 0.000155541796 0.000482528787 0.000127205645 2.22623538e-05 -1.8444759e-06" />
+                <joint name="Acromioclavicular_L_7900002" type="ball" />
+                <geom class="bone" name="LUX_Clavicle_bone" mesh="LUX_Clavicle_bone" />
+                <geom class="flesh" name="LUX_Clavicle_flesh" mesh="LUX_Clavicle_flesh" />
+                <body name="T_Sternum" pos="0.054386 -0.1398042 -0.0132311" childclass="occupant">
+                  <inertial pos="0.0873662714 -0.0220282986 -0.14234742" mass="2.79369687" fullinertia="0.0175122565 0.0164111975 0.0096324442 -9.3085418e-05 0.00510438546 -0.000196279472" />
+                  <joint name="Sternoclavicular_L_7900001_2" type="hinge" axis="-0.965925532 0 -0.258820143" limited="true" range="-0.174532925 0.453785606" solimplimit="0.9 0.9 0.001 0.5 2" solreflimit="-973.800013 -62.4115378" />
+                  <joint name="Sternoclavicular_L_7900001_1" type="hinge" axis="0.258820143 0 -0.965925532" limited="true" range="-0.261799388 0.261799388" solimplimit="0.9 0.9 0.001 0.5 2" solreflimit="-3375.66591 -116.200962" />
+                  <geom class="bone" name="T_Sternum_bone" mesh="T_Sternum_bone" />
+                  <geom class="flesh" name="T_Sternum_flesh" mesh="T_Sternum_flesh" />
+                  <site class="landmark" name="LM_JUGULAR_NOTCH" pos="-0.0034136 -0.0201958 -0.0031339" />
+                </body>
+              </body>
+              <body name="LUX_Humerus" pos="0.0265441 0.0905212 0.0665443" childclass="occupant">
+                <inertial pos="0.0702359346 0.0153309993 -0.125960056" mass="2.04583121" fullinertia="0.0141498795 0.0166042101 0.00615327886 -0.000189060069 0.00574183025 -6.70652148e-05" />
+                <joint name="Glenohumeral_L_7900004_x" type="hinge" axis="0 -1 0" limited="true" range="-0.785398163 2.0943951" solimplimit="0.9 0.9 0.001 0.5 2" solreflimit="-5341.6311 -146.172926" />
+                <joint name="Glenohumeral_L_7900004_y" type="hinge" axis="0.965925867 0 0.258818893" limited="true" range="-0.261799388 1.30899694" solimplimit="0.9 0.9 0.001 0.5 2" solreflimit="-2476.72538 -99.5334191" />
+                <joint name="Glenohumeral_L_7900004_z" type="hinge" axis="-0.258818893 0 0.965925867" limited="true" range="-1.22173048 1.13446401" solimplimit="0.9 0.9 0.001 0.5 2" solreflimit="-4512.34548 -134.347988" />
+                <geom class="bone" name="LUX_Humerus_bone" mesh="LUX_Humerus_bone" />
+                <geom class="flesh" name="LUX_Humerus_flesh" mesh="LUX_Humerus_flesh" />
+                <site class="landmark" name="LM_SHOULDER_JC_L" pos="0 0 0" />
+                <body name="LUX_Ulna" pos="0.1268928 0.0353201 -0.2197846" childclass="occupant">
+                  <inertial pos="0.130132682 -0.0664509654 -0.0471584181" mass="1.86127017" fullinertia="0.00571481423 0.0225103392 0.0241369232 0.00296156492 0.00387479038 -0.00133996938" />
+                  <joint name="Humeroulnar_L_7900005" type="hinge" axis="-0.415689427 -0.829373856 -0.373284485" limited="true" range="-0.852418807 0.980176908" solimplimit="0.9 0.9 0.001 0.5 2" solreflimit="-642.481506 -50.6944378" />
+                  <geom class="bone" name="LUX_Ulna_bone" mesh="LUX_Ulna_bone" />
+                  <geom class="flesh" name="LUX_Ulna_flesh" mesh="LUX_Ulna_flesh" />
+                  <site class="landmark" name="LM_ELBOW_JC_L" pos="0 0 0" />
+                  <site class="landmark" name="LM_WRIST_JC_L" pos="0.2216238 -0.0780142 -0.0734673" />
+                </body>
+              </body>
+            </body>
+          </body>
+          <body name="T_Rib5_R" pos="-0.0049129 -0.0145 0.0144715" childclass="occupant">
+            <inertial pos="0.0607730928 -0.0782138635 -0.00133441481" mass="0.45765179" fullinertia="0.000517984897 0.00162261538 0.00183504166 -6.33061627e-06 -0.000240742564 -6.00002805e-06" />
+            <joint name="Costovertebral_T5_R_3900010" type="ball" />
+            <geom class="bone" name="T_Rib5_R_bone" mesh="T_Rib5_R_bone" />
+            <geom class="flesh" name="T_Rib5_R_flesh" mesh="T_Rib5_R_flesh" />
+            <body name="RUX_Scapula" pos="-0.0123098 -0.0529788 -0.011484" childclass="occupant">
+              <inertial pos="0.00123106905 -0.0361499148 0.0331286286" mass="0.449445571" fullinertia="0.00166078248 0.00160504715 0.00123092112 0.000380683676 -0.000268872473 0.000255945229" />
+              <joint name="Scapulothoracic_R_6900003_x" type="hinge" axis="0.343111226 -0.333191191 -0.878213139" limited="true" range="-0.523598776 0.523598776" solimplimit="0.9 0.9 0.001 0.5 2" solreflimit="-4255.75321 -130.472269" />
+              <joint name="Scapulothoracic_R_6900003_y" type="hinge" axis="0.837549426 0.531757914 0.125477009" limited="true" range="-0.305432619 0.305432619" solimplimit="0.9 0.9 0.001 0.5 2" solreflimit="-7011.89034 -167.474062" />
+              <joint name="Scapulothoracic_R_6900003_z" type="hinge" axis="0.425188952 -0.778599481 0.461516201" limited="true" range="-0.174532925 0.174532925" solimplimit="0.9 0.9 0.001 0.5 2" solreflimit="-15777.695 -251.21859" />
+              <geom class="bone" name="RUX_Scapula_bone" mesh="RUX_Scapula_bone" />
+              <geom class="flesh" name="RUX_Scapula_flesh" mesh="RUX_Scapula_flesh" />
+              <site class="landmark" name="LM_ACROMION_R" pos="0.0205727 -0.1005212 0.1042848" />
+              <body name="RUX_Clavicle" pos="0.0201938 -0.0925212 0.0979716" childclass="occupant">
+                <inertial pos="0.0523598239 0.0825001575 -0.00529858756" mass="0.180379467" fullinertia="0.000388753284 0.000151606773 0.000462794526 -0.000131845993 2.40884693e-05 -5.84431379e-06" />
+                <joint name="Acromioclavicular_R_6900002" type="ball" />
+                <geom class="bone" name="RUX_Clavicle_bone" mesh="RUX_Clavicle_bone" />
+                <geom class="flesh" name="RUX_Clavicle_flesh" mesh="RUX_Clavicle_flesh" />
+              </body>
+              <body name="RUX_Humerus" pos="0.0265441 -0.0905212 0.0665443" childclass="occupant">
+                <inertial pos="0.0690491526 -0.0171601966 -0.12259195" mass="1.99127848" fullinertia="0.0130989302 0.0156585922 0.00580287666 0.000354637437 0.00545383731 -0.000366870749" />
+                <joint name="Glenohumeral_R_6900004_x" type="hinge" axis="0 -1 0" limited="true" range="-0.785398163 2.0943951" solimplimit="0.9 0.9 0.001 0.5 2" solreflimit="-5680.97509 -150.744487" />
+                <joint name="Glenohumeral_R_6900004_y" type="hinge" axis="0.965925867 0 0.258818893" limited="true" range="-1.30899694 0.261799388" solimplimit="0.9 0.9 0.001 0.5 2" solreflimit="-2735.06369 -104.595673" />
+                <joint name="Glenohumeral_R_6900004_z" type="hinge" axis="-0.258818893 0 0.965925867" limited="true" range="-1.13446401 1.22173048" solimplimit="0.9 0.9 0.001 0.5 2" solreflimit="-4556.70697 -135.00677" />
+                <geom class="bone" name="RUX_Humerus_bone" mesh="RUX_Humerus_bone" />
+                <geom class="flesh" name="RUX_Humerus_flesh" mesh="RUX_Humerus_flesh" />
+                <site class="landmark" name="LM_SHOULDER_JC_R" pos="0 0 0" />
+                <body name="RUX_Ulna" pos="0.1268928 -0.0353201 -0.2197846" childclass="occupant">
+                  <inertial pos="0.132359415 0.0649404158 -0.0471524201" mass="1.81904943" fullinertia="0.00551159437 0.0221208803 0.0235598663 -0.0031966548 0.0038892148 0.00133329162" />
+                  <joint name="Humeroulnar_R_6900005" type="hinge" axis="0.415690203 -0.829375404 0.373280182" limited="true" range="-0.852418807 0.980176908" solimplimit="0.9 0.9 0.001 0.5 2" solreflimit="-694.127692 -52.6926064" />
+                  <geom class="bone" name="RUX_Ulna_bone" mesh="RUX_Ulna_bone" />
+                  <geom class="flesh" name="RUX_Ulna_flesh" mesh="RUX_Ulna_flesh" />
+                  <site class="landmark" name="LM_ELBOW_JC_R" pos="0 0 0" />
+                  <site class="landmark" name="LM_WRIST_JC_R" pos="0.2216238 0.0780142 -0.0734673" />
+                </body>
+              </body>
+            </body>
+          </body>
+          <body name="T_T4" pos="-0.0034086 0 0.0223804" childclass="occupant">
+            <inertial pos="-0.0348299944 -0.000855553057 -0.00741258756" mass="0.0713569799" fullinertia="4.2718458e-05 4.79816977e-05 4.53079228e-05 2.11076681e-06 -1.70007887e-05 2.59280208e-08" />
+            <joint name="T_J_T4-T5_3800013_tr" type="slide" axis="-0.128889859 0 0.991658915" />
+            <joint name="T_J_T4-T5_3800013_ts" type="slide" axis="0.991658915 0 0.128889859" />
+            <joint name="T_J_T4-T5_3800013_tt" type="slide" axis="0 1 0" />
+            <joint name="T_J_T4-T5_3800013_rr" type="hinge" axis="-0.128889859 0 0.991658915" />
+            <joint name="T_J_T4-T5_3800013_rs" type="hinge" axis="0.991658915 0 0.128889859" />
+            <joint name="T_J_T4-T5_3800013_rt" type="hinge" axis="0 1 0" />
+            <geom class="bone" name="T_T4_bone" mesh="T_T4_bone" />
+            <geom class="flesh" name="T_T4_flesh" mesh="T_T4_flesh" />
+            <site class="landmark" name="LM_T4" pos="-0.0014629 0 0.0112549" />
+            <body name="T_Rib4_L" pos="-0.00443 0.014 0.0146009" childclass="occupant">
+              <inertial pos="0.0436132109 0.0825360036 -0.00444745069" mass="0.2130206" fullinertia="0.000236348702 0.000253129582 0.000394994712 4.22564129e-06 -3.32626306e-05 -2.93328956e-05" />
+              <joint name="Costovertebral_T4_L_3900007" type="ball" />
+              <geom class="bone" name="T_Rib4_L_bone" mesh="T_Rib4_L_bone" />
+              <geom class="flesh" name="T_Rib4_L_flesh" mesh="T_Rib4_L_flesh" />
+            </body>
+            <body name="T_Rib4_R" pos="-0.00443 -0.014 0.0146009" childclass="occupant">
+              <inertial pos="0.0443383923 -0.0862800601 -0.00202483981" mass="0.190076412" fullinertia="0.000188990917 0.00022671475 0.000345971768 -1.05674972e-05 -2.61183386e-05 1.21693506e-05" />
+              <joint name="Costovertebral_T4_R_3900008" type="ball" />
+              <geom class="bone" name="T_Rib4_R_bone" mesh="T_Rib4_R_bone" />
+              <geom class="flesh" name="T_Rib4_R_flesh" mesh="T_Rib4_R_flesh" />
+            </body>
+            <body name="T_T3" pos="-0.0024427 0 0.0226392" childclass="occupant">
+              <inertial pos="-0.0282080631 -0.000370005089 0.00516954657" mass="0.13994408" fullinertia="0.000121061389 0.000112607663 0.00012349162 2.01891321e-06 -1.77617698e-05 -1.93568091e-06" />
+              <joint name="T_J_T3-T4_3800014_tr" type="slide" axis="-0.0857604977 0 0.996315782" />
+              <joint name="T_J_T3-T4_3800014_ts" type="slide" axis="0.996315782 0 0.0857604977" />
+              <joint name="T_J_T3-T4_3800014_tt" type="slide" axis="0 1 0" />
+              <joint name="T_J_T3-T4_3800014_rr" type="hinge" axis="-0.0857604977 0 0.996315782" />
+              <joint name="T_J_T3-T4_3800014_rs" type="hinge" axis="0.996315782 0 0.0857604977" />
+              <joint name="T_J_T3-T4_3800014_rt" type="hinge" axis="0 1 0" />
+              <geom class="bone" name="T_T3_bone" mesh="T_T3_bone" />
+              <geom class="flesh" name="T_T3_flesh" mesh="T_T3_flesh" />
+              <body name="T_Rib3_L" pos="-0.003947 0.0135 0.0147303" childclass="occupant">
+                <inertial pos="0.0766279267 0.0553345707 -0.0015245829" mass="0.170689031" fullinertia="0.000118010962 0.00027673699 0.000305460881 -4.74701782e-05 -5.74180695e-05 -2.15933548e-05" />
+                <joint name="Costovertebral_T3_L_3900005" type="ball" />
+                <geom class="bone" name="T_Rib3_L_bone" mesh="T_Rib3_L_bone" />
+                <geom class="flesh" name="T_Rib3_L_flesh" mesh="T_Rib3_L_flesh" />
+              </body>
+              <body name="T_Rib3_R" pos="-0.003947 -0.0135 0.0147303" childclass="occupant">
+                <inertial pos="0.0774678903 -0.0567444389 -0.000843919217" mass="0.168011913" fullinertia="0.00010397495 0.000260043973 0.000277753814 3.08500511e-05 -4.66862173e-05 1.33838274e-05" />
+                <joint name="Costovertebral_T3_R_3900006" type="ball" />
+                <geom class="bone" name="T_Rib3_R_bone" mesh="T_Rib3_R_bone" />
+                <geom class="flesh" name="T_Rib3_R_flesh" mesh="T_Rib3_R_flesh" />
+              </body>
+              <body name="T_T2" pos="-0.0019597 0 0.0227686" childclass="occupant">
+                <inertial pos="-0.0315763138 -0.000668598634 -0.00771391294" mass="0.0603241213" fullinertia="3.01055183e-05 4.87517097e-05 4.73961616e-05 1.07501441e-06 -1.30753322e-05 -1.06069001e-06" />
+                <joint name="T_J_T2-T3_3800015_tr" type="slide" axis="-0.0857604977 0 0.996315782" />
+                <joint name="T_J_T2-T3_3800015_ts" type="slide" axis="0.996315782 0 0.0857604977" />
+                <joint name="T_J_T2-T3_3800015_tt" type="slide" axis="0 1 0" />
+                <joint name="T_J_T2-T3_3800015_rr" type="hinge" axis="-0.0857604977 0 0.996315782" />
+                <joint name="T_J_T2-T3_3800015_rs" type="hinge" axis="0.996315782 0 0.0857604977" />
+                <joint name="T_J_T2-T3_3800015_rt" type="hinge" axis="0 1 0" />
+                <geom class="bone" name="T_T2_bone" mesh="T_T2_bone" />
+                <geom class="flesh" name="T_T2_flesh" mesh="T_T2_flesh" />
+                <body name="T_Rib2_L" pos="-0.003947 0.013 0.0147303" childclass="occupant">
+                  <inertial pos="0.0154954637 0.0631751024 -0.00757734962" mass="0.117207475" fullinertia="8.13996877e-05 0.000129978267 0.0001369619 -7.35647721e-06 2.31253294e-05 3.03165508e-07" />
+                  <joint name="Costovertebral_T2_L_3900003" type="ball" />
+                  <geom class="bone" name="T_Rib2_L_bone" mesh="T_Rib2_L_bone" />
+                  <geom class="flesh" name="T_Rib2_L_flesh" mesh="T_Rib2_L_flesh" />
+                </body>
+                <body name="T_Rib2_R" pos="-0.003947 -0.013 0.0147303" childclass="occupant">
+                  <inertial pos="0.014165089 -0.0643390375 -0.00611397599" mass="0.11160881" fullinertia="7.55849959e-05 0.000120230047 0.000125870712 1.09004893e-05 2.1816118e-05 -4.90144177e-06" />
+                  <joint name="Costovertebral_T2_R_3900004" type="ball" />
+                  <geom class="bone" name="T_Rib2_R_bone" mesh="T_Rib2_R_bone" />
+                  <geom class="flesh" name="T_Rib2_R_flesh" mesh="T_Rib2_R_flesh" />
+                </body>
+                <body name="T_T1" pos="-0.0018951 0 0.0225271" childclass="occupant">
+                  <inertial pos="-0.0261134858 -0.00176802935 -0.00664680155" mass="0.0442227593" fullinertia="3.64948364e-05 4.36269202e-05 5.73273497e-05 3.62468317e-06 -1.03487858e-05 -3.83430322e-08" />
+                  <joint name="T_J_T1-T2_3800016_tr" type="slide" axis="-0.0818503801 0 0.996644628" />
+                  <joint name="T_J_T1-T2_3800016_ts" type="slide" axis="0.996644628 0 0.0818503801" />
+                  <joint name="T_J_T1-T2_3800016_tt" type="slide" axis="0 1 0" />
+                  <joint name="T_J_T1-T2_3800016_rr" type="hinge" axis="-0.0818503801 0 0.996644628" />
+                  <joint name="T_J_T1-T2_3800016_rs" type="hinge" axis="0.996644628 0 0.0818503801" />
+                  <joint name="T_J_T1-T2_3800016_rt" type="hinge" axis="0 1 0" />
+                  <geom class="bone" name="T_T1_bone" mesh="T_T1_bone" />
+                  <geom class="flesh" name="T_T1_flesh" mesh="T_T1_flesh" />
+                  <site class="landmark" name="LM_T1" pos="-0.0009151 0 0.0111428" />
+                  <body name="N_C7" pos="-0.000806 0 0.0156415" childclass="occupant">
+                    <inertial pos="-0.00977429709 -1.37746956e-05 -0.00229300269" mass="0.144039096" fullinertia="0.000150303322 8.7678808e-05 0.000207818443 -2.74287738e-08 -1.61827526e-05 -7.28801805e-09" />
+                    <joint name="C7_T1_2900001_x" type="hinge" axis="0 1 0" />
+                    <joint name="C7_T1_2900001_y" type="hinge" axis="-0.999705928 0 0.0242499012" />
+                    <joint name="C7_T1_2900001_z" type="hinge" axis="0.0242499012 0 0.999705928" />
+                    <geom class="bone" name="N_C7_bone" mesh="N_C7_bone" />
+                    <geom class="flesh" name="N_C7_flesh" mesh="N_C7_flesh" />
+                    <site class="landmark" name="LM_C7" pos="0.0003206 0 0.0132162" />
+                    <body name="N_C6" pos="0.0004684 0 0.0168131" childclass="occupant">
+                      <inertial pos="-0.00880443942 3.57936853e-06 0.0129237893" mass="0.00595208491" fullinertia="6.57386127e-07 7.93650725e-07 1.33705671e-06 1.37861689e-10 -3.05699804e-08 -4.9378158e-11" />
+                      <joint name="C6_C7_2900002_x" type="hinge" axis="0 1 0" />
+                      <joint name="C6_C7_2900002_y" type="hinge" axis="-0.999155851 0 0.0410802405" />
+                      <joint name="C6_C7_2900002_z" type="hinge" axis="0.0410802405 0 0.999155851" />
+                      <geom class="bone" name="N_C6_bone" mesh="N_C6_bone" />
+                      <geom class="flesh" name="N_C6_flesh" mesh="N_C6_flesh" />
+                      <site class="landmark" name="LM_C6" pos="0.0005407 0 0.013152" />
+                      <body name="N_C5" pos="0.0004802 0 0.0167515" childclass="occupant">
+                        <inertial pos="0.00472080464 3.975547e-07 0.00698158617" mass="0.115418221" fullinertia="7.85559456e-05 3.56459992e-05 9.81495579e-05 8.75641269e-10 -5.44303427e-06 4.00212753e-11" />
+                        <joint name="C5_C6_2900003_x" type="hinge" axis="0 1 0" />
+                        <joint name="C5_C6_2900003_y" type="hinge" axis="-0.999858534 0 -0.0168199753" />
+                        <joint name="C5_C6_2900003_z" type="hinge" axis="-0.0168199753 0 0.999858534" />
+                        <geom class="bone" name="N_C5_bone" mesh="N_C5_bone" />
+                        <geom class="flesh" name="N_C5_flesh" mesh="N_C5_flesh" />
+                        <site class="landmark" name="LM_C5" pos="-0.0002169 0 0.0128906" />
+                        <body name="N_C4" pos="-0.0004919 0 0.01648" childclass="occupant">
+                          <inertial pos="-0.00579076223 -0.000575033524 0.0114675042" mass="0.00735444824" fullinertia="1.49446304e-06 2.41359252e-06 3.60711434e-06 1.55809713e-07 -2.71543378e-07 1.74262252e-08" />
+                          <joint name="C4_C5_2900004_x" type="hinge" axis="0 1 0" />
+                          <joint name="C4_C5_2900004_y" type="hinge" axis="-0.997079491 0 -0.076370727" />
+                          <joint name="C4_C5_2900004_z" type="hinge" axis="-0.076370727 0 0.997079491" />
+                          <geom class="bone" name="N_C4_bone" mesh="N_C4_bone" />
+                          <geom class="flesh" name="N_C4_flesh" mesh="N_C4_flesh" />
+                          <site class="landmark" name="LM_C4" pos="-0.0009683 0 0.0126418" />
+                          <body name="N_C3" pos="-0.0016813 0 0.0161705" childclass="occupant">
+                            <inertial pos="-0.00627062223 -1.59526372e-08 0.0109554192" mass="0.095171037" fullinertia="5.50564694e-05 3.96962991e-05 5.58625555e-05 3.44907648e-09 1.83944324e-07 1.57650971e-09" />
+                            <joint name="C3_C4_2900005_x" type="hinge" axis="0 1 0" />
+                            <joint name="C3_C4_2900005_y" type="hinge" axis="-0.980189902 0 -0.19805998" />
+                            <joint name="C3_C4_2900005_z" type="hinge" axis="-0.19805998 0 0.980189902" />
+                            <geom class="bone" name="N_C3_bone" mesh="N_C3_bone" />
+                            <geom class="flesh" name="N_C3_flesh" mesh="N_C3_flesh" />
+                            <site class="landmark" name="LM_C3" pos="-0.0024622 0 0.012185" />
+                            <body name="N_C2" pos="-0.003609 0 0.0155974" childclass="occupant">
+                              <inertial pos="-0.0126535264 3.27815448e-06 0.0101446635" mass="0.00751548035" fullinertia="1.89364041e-06 1.17245309e-06 2.0373122e-06 2.69356694e-10 -3.0085194e-07 2.4024255e-10" />
+                              <joint name="C2_C3_2900006_x" type="hinge" axis="0 1 0" />
+                              <joint name="C2_C3_2900006_y" type="hinge" axis="-0.947899405 0 -0.3185698" />
+                              <joint name="C2_C3_2900006_z" type="hinge" axis="-0.3185698 0 0.947899405" />
+                              <geom class="bone" name="N_C2_bone" mesh="N_C2_bone" />
+                              <geom class="flesh" name="N_C2_flesh" mesh="N_C2_flesh" />
+                              <site class="landmark" name="LM_C2" pos="-0.0039602 0 0.0117836" />
+                              <body name="N_C1" pos="-0.0086506 0 0.0249745" childclass="occupant">
+                                <inertial pos="-0.00516018174 2.54876072e-06 0.000921034367" mass="0.0414016163" fullinertia="1.09086008e-05 2.6467994e-05 3.66512658e-05 -3.51818364e-08 1.12647121e-06 -8.90703764e-09" />
+                                <joint name="C1_C2_2900007_x" type="hinge" axis="0 1 0" />
+                                <joint name="C1_C2_2900007_y" type="hinge" axis="-0.942210902 0 -0.335020321" />
+                                <joint name="C1_C2_2900007_z" type="hinge" axis="-0.335020321 0 0.942210902" />
+                                <geom class="bone" name="N_C1_bone" mesh="N_C1_bone" />
+                                <geom class="flesh" name="N_C1_flesh" mesh="N_C1_flesh" />
+                                <body name="H_Skull" pos="-0.003712 0 0.0104396" childclass="occupant">
+                                  <inertial pos="0.015041333 -3.46911624e-08 0.0427285258" mass="3.83279993" fullinertia="0.0124987521 0.0170203315 0.0137146331 -3.50091163e-07 0.0024333727 -5.38769651e-07" />
+                                  <joint name="C0_C1_2900008_x" type="hinge" axis="0 1 0" />
+                                  <joint name="C0_C1_2900008_y" type="hinge" axis="-0.942207746 0 -0.335029198" />
+                                  <joint name="C0_C1_2900008_z" type="hinge" axis="-0.335029198 0 0.942207746" />
+                                  <geom class="bone" name="H_Skull_bone" mesh="H_Skull_bone" />
+                                  <geom class="flesh" name="H_Skull_flesh" mesh="H_Skull_flesh" />
+                                  <site class="landmark" name="LM_HEAD_CG" pos="0.0137394 9e-07 0.0465314" />
+                                  <site class="landmark" name="LM_OCCIPITAL_CONDYLES" pos="0 0 0" />
+                                  <site class="landmark" name="LM_VERTEX" pos="-0.0176046 0 0.1236571" />
+                                </body>
+                              </body>
+                            </body>
+                          </body>
+                        </body>
+                      </body>
+                    </body>
+                  </body>
+                  <body name="T_Rib1_L" pos="-0.0038823 0.0125 0.0144889" childclass="occupant">
+                    <inertial pos="0.0372691686 0.0343634467 -0.00301549479" mass="0.210784103" fullinertia="0.000172040061 0.000208274449 0.00027838246 5.87156333e-05 -2.18911416e-05 3.365557e-05" />
+                    <joint name="Costovertebral_T1_L_3900001" type="ball" />
+                    <geom class="bone" name="T_Rib1_L_bone" mesh="T_Rib1_L_bone" />
+                    <geom class="flesh" name="T_Rib1_L_flesh" mesh="T_Rib1_L_flesh" />
+                  </body>
+                  <body name="T_Rib1_R" pos="-0.0038823 -0.0125 0.0144889" childclass="occupant">
+                    <inertial pos="0.0374577445 -0.0349470516 -0.00235455071" mass="0.20319757" fullinertia="0.000165185965 0.000204988585 0.000273366917 -5.8565507e-05 -2.11824508e-05 -3.54811966e-05" />
+                    <joint name="Costovertebral_T1_R_3900002" type="ball" />
+                    <geom class="bone" name="T_Rib1_R_bone" mesh="T_Rib1_R_bone" />
+                    <geom class="flesh" name="T_Rib1_R_flesh" mesh="T_Rib1_R_flesh" />
+                  </body>
+                </body>
+              </body>
+            </body>
+          </body>
         </body>
       </body>
-      <body name="RLX_Femur" pos="0.022528968 -0.0843153617 -0.0239361455" childclass="occupant">
-        <inertial pos="0.171978254 -0.0196831151 0.0247592943" mass="7.08569023" fullinertia="0.0325651861 0.105001671 0.104546939 -0.0172818534 -0.0183476859 -0.00467528697" />
-        <joint name="Hip_R_8900001_x" type="hinge" axis="0 -1 0" limited="true" range="-1.83259571 0.680678408" solimplimit="0.9 0.9 0.001 0.5 2" solreflimit="-121.275635 -22.0250435" />
-        <joint name="Hip_R_8900001_y" type="hinge" axis="0.965925867 0 0.258818893" limited="true" range="-0.785398163 0.558505361" solimplimit="0.9 0.9 0.001 0.5 2" solreflimit="-127.412144 -22.5753975" />
-        <joint name="Hip_R_8900001_z" type="hinge" axis="-0.258818893 0 0.965925867" limited="true" range="-0.610865238 0.558505361" solimplimit="0.9 0.9 0.001 0.5 2" solreflimit="-74.4679538 -17.2589633" />
-        <geom class="bone" name="RLX_Femur_bone" mesh="RLX_Femur_bone" />
-        <geom class="flesh" name="RLX_Femur_flesh" mesh="RLX_Femur_flesh" />
-        <site class="landmark" name="LM_PATELLA_R" pos="0.3711238 -0.0086514 0.1045937" />
-        <site class="landmark" name="LM_KNEE_JC_R" pos="0.3485285 -0.007998 0.061455" />
-        <body name="RLX_Tibia" pos="0.3485285 -0.007998 0.061455" childclass="occupant">
-          <inertial pos="0.143324253 -0.00592135454 -0.19749326" mass="3.79013843" fullinertia="0.0616211107 0.0936009908 0.0371887486 0.000828366629 0.0410618277 -0.000920917182" />
-          <joint name="Knee_R_8900002" type="hinge" axis="0 1 0" limited="true" range="-1.13446401 1.20427718" solimplimit="0.9 0.9 0.001 0.5 2" solreflimit="-78.4275652 -17.7118678" />
-          <geom class="bone" name="RLX_Tibia_bone" mesh="RLX_Tibia_bone" />
-          <geom class="flesh" name="RLX_Tibia_flesh" mesh="RLX_Tibia_flesh" />
-          <site class="landmark" name="LM_ANKLE_JC_R" pos="0.241644 -0.0059993 -0.3451035" />
+      <body name="T_T8" pos="0.0321716222 0.00166220559 0.00354060482" childclass="occupant">
+        <inertial pos="-0.0133777417 -0.00231272046 -0.0219909423" mass="0.0991374388" fullinertia="9.18529701e-05 8.98269264e-05 0.00014621623 1.27579328e-05 -2.54700193e-05 1.40634013e-07" />
+        <joint name="T_J_T7-T8_3800010_rt" type="hinge" axis="0 -1 0" />
+        <joint name="T_J_T7-T8_3800010_rs" type="hinge" axis="-0.953481805 0 -0.301450571" />
+        <joint name="T_J_T7-T8_3800010_rr" type="hinge" axis="0.301450571 0 -0.953481805" />
+        <joint name="T_J_T7-T8_3800010_tt" type="slide" axis="0 -1 0" />
+        <joint name="T_J_T7-T8_3800010_ts" type="slide" axis="-0.953481805 0 -0.301450571" />
+        <joint name="T_J_T7-T8_3800010_tr" type="slide" axis="0.301450571 0 -0.953481805" />
+        <geom class="bone" name="T_T8_bone" mesh="T_T8_bone" />
+        <geom class="flesh" name="T_T8_flesh" mesh="T_T8_flesh" />
+        <site class="landmark" name="LM_T8" pos="0.0033947 0 -0.0107373" />
+        <body name="T_Rib8_L" pos="0.0004276 0.016 -0.0073912" childclass="occupant">
+          <inertial pos="0.0568478257 0.0858312197 -0.0125699905" mass="0.299829084" fullinertia="0.000321439078 0.000938541735 0.00114365217 -7.04189027e-05 -9.44513251e-05 -1.5980662e-05" />
+          <joint name="Costovertebral_T8_L_3900015" type="ball" />
+          <geom class="bone" name="T_Rib8_L_bone" mesh="T_Rib8_L_bone" />
+          <geom class="flesh" name="T_Rib8_L_flesh" mesh="T_Rib8_L_flesh" />
         </body>
-      </body>
-      <body name="T_L5" pos="-0.060929532 -0.000315361738 0.0634404545" childclass="occupant">
-        <inertial pos="-0.00366504619 -0.00213730698 0.00876007029" mass="0.508459478" fullinertia="0.000830409007 0.000799137149 0.00142195732 5.49461712e-05 8.50418864e-05 -4.81639155e-06" />
-        <joint name="P_J_L5-S1_4800001_tr" type="slide" axis="-0.0168199753 0 0.999858534" />
-        <joint name="P_J_L5-S1_4800001_ts" type="slide" axis="0.999858534 0 0.0168199753" />
-        <joint name="P_J_L5-S1_4800001_tt" type="slide" axis="0 1 0" />
-        <joint name="P_J_L5-S1_4800001_rr" type="hinge" axis="-0.0168199753 0 0.999858534" />
-        <joint name="P_J_L5-S1_4800001_rs" type="hinge" axis="0.999858534 0 0.0168199753" />
-        <joint name="P_J_L5-S1_4800001_rt" type="hinge" axis="0 1 0" />
-        <geom class="bone" name="T_L5_bone" mesh="T_L5_bone" />
-        <geom class="flesh" name="T_L5_flesh" mesh="T_L5_flesh" />
-        <body name="T_L4" pos="-0.0006149 0 0.0293407" childclass="occupant">
-          <inertial pos="0.0480982683 -0.00627035978 0.0124968981" mass="0.854520067" fullinertia="0.00161154315 0.00264197449 0.00364525951 5.74391203e-05 -4.80289946e-05 -2.68065365e-05" />
-          <joint name="T_J_L4-L5_3800001_tr" type="slide" axis="-0.0239600699 0 0.999712916" />
-          <joint name="T_J_L4-L5_3800001_ts" type="slide" axis="0.999712916 0 0.0239600699" />
-          <joint name="T_J_L4-L5_3800001_tt" type="slide" axis="0 1 0" />
-          <joint name="T_J_L4-L5_3800001_rr" type="hinge" axis="-0.0239600699 0 0.999712916" />
-          <joint name="T_J_L4-L5_3800001_rs" type="hinge" axis="0.999712916 0 0.0239600699" />
-          <joint name="T_J_L4-L5_3800001_rt" type="hinge" axis="0 1 0" />
-          <geom class="bone" name="T_L4_bone" mesh="T_L4_bone" />
-          <geom class="flesh" name="T_L4_flesh" mesh="T_L4_flesh" />
-          <site class="landmark" name="LM_L4" pos="-0.0004068 0 0.016973" />
-          <body name="T_L3" pos="-0.0027455 0 0.0334284" childclass="occupant">
-            <inertial pos="0.0281329693 -0.00344616307 0.0161189056" mass="0.86437022" fullinertia="0.00237602174 0.00280836487 0.00465085518 8.91928243e-05 -0.000522769405 4.43166647e-06" />
-            <joint name="T_J_L3-L4_3800002_tr" type="slide" axis="-0.140700317 0 0.990052231" />
-            <joint name="T_J_L3-L4_3800002_ts" type="slide" axis="0.990052231 0 0.140700317" />
-            <joint name="T_J_L3-L4_3800002_tt" type="slide" axis="0 1 0" />
-            <joint name="T_J_L3-L4_3800002_rr" type="hinge" axis="-0.140700317 0 0.990052231" />
-            <joint name="T_J_L3-L4_3800002_rs" type="hinge" axis="0.990052231 0 0.140700317" />
-            <joint name="T_J_L3-L4_3800002_rt" type="hinge" axis="0 1 0" />
-            <geom class="bone" name="T_L3_bone" mesh="T_L3_bone" />
-            <geom class="flesh" name="T_L3_flesh" mesh="T_L3_flesh" />
-            <body name="T_L2" pos="-0.0075751 0 0.0321344" childclass="occupant">
-              <inertial pos="0.0181086127 -0.0028431274 0.016429535" mass="1.09604814" fullinertia="0.00212838141 0.00318049218 0.00432370148 0.000158695557 -0.000544281725 3.14284614e-05" />
-              <joint name="T_J_L2-L3_3800003_tr" type="slide" axis="-0.316770715 0 0.948502142" />
-              <joint name="T_J_L2-L3_3800003_ts" type="slide" axis="0.948502142 0 0.316770715" />
-              <joint name="T_J_L2-L3_3800003_tt" type="slide" axis="0 1 0" />
-              <joint name="T_J_L2-L3_3800003_rr" type="hinge" axis="-0.316770715 0 0.948502142" />
-              <joint name="T_J_L2-L3_3800003_rs" type="hinge" axis="0.948502142 0 0.316770715" />
-              <joint name="T_J_L2-L3_3800003_rt" type="hinge" axis="0 1 0" />
-              <geom class="bone" name="T_L2_bone" mesh="T_L2_bone" />
-              <geom class="flesh" name="T_L2_flesh" mesh="T_L2_flesh" />
-              <site class="landmark" name="LM_L2" pos="-0.0052364 0 0.0156789" />
-              <body name="T_L1" pos="-0.0119217 0 0.0309697" childclass="occupant">
-                <inertial pos="-0.00320931993 -0.00844663602 0.0150831124" mass="0.313190006" fullinertia="0.000549985604 0.000624028066 0.000922206863 0.00010624653 -0.000201285146 4.02851233e-05" />
-                <joint name="T_J_L1-L2_3800004_tr" type="slide" axis="-0.400601117 0 0.916252555" />
-                <joint name="T_J_L1-L2_3800004_ts" type="slide" axis="0.916252555 0 0.400601117" />
-                <joint name="T_J_L1-L2_3800004_tt" type="slide" axis="0 1 0" />
-                <joint name="T_J_L1-L2_3800004_rr" type="hinge" axis="-0.400601117 0 0.916252555" />
-                <joint name="T_J_L1-L2_3800004_rs" type="hinge" axis="0.916252555 0 0.400601117" />
-                <joint name="T_J_L1-L2_3800004_rt" type="hinge" axis="0 1 0" />
-                <geom class="bone" name="T_L1_bone" mesh="T_L1_bone" />
-                <geom class="flesh" name="T_L1_flesh" mesh="T_L1_flesh" />
-                <site class="landmark" name="LM_L1" pos="-0.0066854 0 0.0152907" />
-                <body name="T_T12" pos="-0.0135948 0 0.0294861" childclass="occupant">
-                  <inertial pos="-0.00106919383 -0.003967574 0.00240332612" mass="0.202757757" fullinertia="0.00022148113 0.000395978589 0.000405678225 2.74197678e-05 -0.000143878958 1.77190086e-05" />
-                  <joint name="T_J_T12-L1_3800005_tr" type="slide" axis="-0.437652131 0 0.899144378" />
-                  <joint name="T_J_T12-L1_3800005_ts" type="slide" axis="0.899144378 0 0.437652131" />
-                  <joint name="T_J_T12-L1_3800005_tt" type="slide" axis="0 1 0" />
-                  <joint name="T_J_T12-L1_3800005_rr" type="hinge" axis="-0.437652131 0 0.899144378" />
-                  <joint name="T_J_T12-L1_3800005_rs" type="hinge" axis="0.899144378 0 0.437652131" />
-                  <joint name="T_J_T12-L1_3800005_rt" type="hinge" axis="0 1 0" />
-                  <geom class="bone" name="T_T12_bone" mesh="T_T12_bone" />
-                  <geom class="flesh" name="T_T12_flesh" mesh="T_T12_flesh" />
-                  <site class="landmark" name="LM_T12" pos="-0.0069095 0 0.0141954" />
-                  <body name="T_Rib12_L" pos="-0.0098766 0.018 0.0175415" childclass="occupant">
-                    <inertial pos="0.0258519989 0.0589619127 -0.0361218514" mass="0.396440407" fullinertia="0.000552141714 0.000599241777 0.00068727956 -1.87210621e-05 6.05026935e-05 0.000164592957" />
-                    <joint name="Costovertebral_T12_L_3900023" type="ball" />
-                    <geom class="bone" name="T_Rib12_L_bone" mesh="T_Rib12_L_bone" />
-                    <geom class="flesh" name="T_Rib12_L_flesh" mesh="T_Rib12_L_flesh" />
-                  </body>
-                  <body name="T_Rib12_R" pos="-0.0098766 -0.018 0.0175415" childclass="occupant">
-                    <inertial pos="0.0246376017 -0.064293115 -0.0386361613" mass="0.374581582" fullinertia="0.000479036632 0.000563424514 0.000625745149 9.38830194e-05 8.39940746e-05 -0.000154754065" />
-                    <joint name="Costovertebral_T12_R_3900024" type="ball" />
-                    <geom class="bone" name="T_Rib12_R_bone" mesh="T_Rib12_R_bone" />
-                    <geom class="flesh" name="T_Rib12_R_flesh" mesh="T_Rib12_R_flesh" />
-                  </body>
-                  <body name="T_T11" pos="-0.012236 0 0.024415" childclass="occupant">
-                    <inertial pos="0.00210496392 -0.00583468102 0.00528330209" mass="0.359843816" fullinertia="0.000431055671 0.000657411217 0.000704678663 5.58313157e-05 -0.000239621954 4.01709289e-05" />
-                    <joint name="T_J_T11-T12_3800006_tr" type="slide" axis="-0.462198242 0 0.886776627" />
-                    <joint name="T_J_T11-T12_3800006_ts" type="slide" axis="0.886776627 0 0.462198242" />
-                    <joint name="T_J_T11-T12_3800006_tt" type="slide" axis="0 1 0" />
-                    <joint name="T_J_T11-T12_3800006_rr" type="hinge" axis="-0.462198242 0 0.886776627" />
-                    <joint name="T_J_T11-T12_3800006_rs" type="hinge" axis="0.886776627 0 0.462198242" />
-                    <joint name="T_J_T11-T12_3800006_rt" type="hinge" axis="0 1 0" />
-                    <geom class="bone" name="T_T11_bone" mesh="T_T11_bone" />
-                    <geom class="flesh" name="T_T11_flesh" mesh="T_T11_flesh" />
-                    <body name="T_Rib11_L" pos="-0.0082937 0.0175 0.0135657" childclass="occupant">
-                      <inertial pos="0.00998956833 0.0765122389 -0.0301040785" mass="0.270073088" fullinertia="0.000228595557 0.000300181423 0.000417091384 -7.50450919e-05 6.79985686e-06 -4.7382026e-06" />
-                      <joint name="Costovertebral_T11_L_3900021" type="ball" />
-                      <geom class="bone" name="T_Rib11_L_bone" mesh="T_Rib11_L_bone" />
-                      <geom class="flesh" name="T_Rib11_L_flesh" mesh="T_Rib11_L_flesh" />
-                    </body>
-                    <body name="T_Rib11_R" pos="-0.0082937 -0.0175 0.0135657" childclass="occupant">
-                      <inertial pos="0.00894481463 -0.0751218712 -0.0299425557" mass="0.263815421" fullinertia="0.000222569354 0.000292497482 0.000399497685 7.94950474e-05 9.24280162e-06 -2.56581342e-05" />
-                      <joint name="Costovertebral_T11_R_3900022" type="ball" />
-                      <geom class="bone" name="T_Rib11_R_bone" mesh="T_Rib11_R_bone" />
-                      <geom class="flesh" name="T_Rib11_R_flesh" mesh="T_Rib11_R_flesh" />
-                    </body>
-                    <body name="T_T10" pos="-0.0101701 0 0.0205687" childclass="occupant">
-                      <inertial pos="-0.0194106898 -0.00141692026 -0.00195388058" mass="0.171722282" fullinertia="0.000148171298 0.000185736449 0.000236799265 1.35498991e-05 -6.65682098e-05 6.6238898e-06" />
-                      <joint name="T_J_T10-T11_3800007_tr" type="slide" axis="-0.423891412 0 0.905713018" />
-                      <joint name="T_J_T10-T11_3800007_ts" type="slide" axis="0.905713018 0 0.423891412" />
-                      <joint name="T_J_T10-T11_3800007_tt" type="slide" axis="0 1 0" />
-                      <joint name="T_J_T10-T11_3800007_rr" type="hinge" axis="-0.423891412 0 0.905713018" />
-                      <joint name="T_J_T10-T11_3800007_rs" type="hinge" axis="0.905713018 0 0.423891412" />
-                      <joint name="T_J_T10-T11_3800007_rt" type="hinge" axis="0 1 0" />
-                      <geom class="bone" name="T_T10_bone" mesh="T_T10_bone" />
-                      <geom class="flesh" name="T_T10_flesh" mesh="T_T10_flesh" />
-                      <site class="landmark" name="LM_T10" pos="-0.0048436 0 0.010349" />
-                      <body name="T_Rib10_L" pos="-0.0078107 0.017 0.013695" childclass="occupant">
-                        <inertial pos="0.0652745392 0.0756445919 -0.0272218918" mass="0.632680366" fullinertia="0.000838500849 0.00196645354 0.00231387451 4.35785864e-07 0.000234204727 -9.98447795e-05" />
-                        <joint name="Costovertebral_T10_L_3900019" type="ball" />
-                        <geom class="bone" name="T_Rib10_L_bone" mesh="T_Rib10_L_bone" />
-                        <geom class="flesh" name="T_Rib10_L_flesh" mesh="T_Rib10_L_flesh" />
-                      </body>
-                      <body name="T_Rib10_R" pos="-0.0078107 -0.017 0.013695" childclass="occupant">
-                        <inertial pos="0.0609642242 -0.0813903516 -0.0264806418" mass="0.562451209" fullinertia="0.000687607651 0.00181637231 0.00202551614 0.000120780889 0.000226026056 1.00230974e-07" />
-                        <joint name="Costovertebral_T10_R_3900020" type="ball" />
-                        <geom class="bone" name="T_Rib10_R_bone" mesh="T_Rib10_R_bone" />
-                        <geom class="flesh" name="T_Rib10_R_flesh" mesh="T_Rib10_R_flesh" />
-                      </body>
-                      <body name="T_T9" pos="-0.0092042 0 0.0208274" childclass="occupant">
-                        <inertial pos="-0.0290315341 -0.000582477013 -0.00441768525" mass="0.121729517" fullinertia="9.61589774e-05 0.000104767842 0.000150630354 5.51958894e-06 -3.49075466e-05 -3.09470457e-07" />
-                        <joint name="T_J_T9-T10_3800008_tr" type="slide" axis="-0.384208485 0 0.923246359" />
-                        <joint name="T_J_T9-T10_3800008_ts" type="slide" axis="0.923246359 0 0.384208485" />
-                        <joint name="T_J_T9-T10_3800008_tt" type="slide" axis="0 1 0" />
-                        <joint name="T_J_T9-T10_3800008_rr" type="hinge" axis="-0.384208485 0 0.923246359" />
-                        <joint name="T_J_T9-T10_3800008_rs" type="hinge" axis="0.923246359 0 0.384208485" />
-                        <joint name="T_J_T9-T10_3800008_rt" type="hinge" axis="0 1 0" />
-                        <geom class="bone" name="T_T9_bone" mesh="T_T9_bone" />
-                        <geom class="flesh" name="T_T9_flesh" mesh="T_T9_flesh" />
-                        <body name="T_Rib9_L" pos="-0.0073277 0.0165 0.0138245" childclass="occupant">
-                          <inertial pos="0.0472059491 0.0754601176 -0.0175729484" mass="0.299531307" fullinertia="0.000354652863 0.000877164375 0.00116941516 -0.00010608566 -5.06854103e-05 -3.21620288e-05" />
-                          <joint name="Costovertebral_T9_L_3900017" type="ball" />
-                          <geom class="bone" name="T_Rib9_L_bone" mesh="T_Rib9_L_bone" />
-                          <geom class="flesh" name="T_Rib9_L_flesh" mesh="T_Rib9_L_flesh" />
-                        </body>
-                        <body name="T_Rib9_R" pos="-0.0073277 -0.0165 0.0138245" childclass="occupant">
-                          <inertial pos="0.0430306314 -0.0862456911 -0.0163142431" mass="0.265002312" fullinertia="0.000278187033 0.00082368665 0.00104297931 0.0001722192 -5.0034648e-05 6.01896792e-06" />
-                          <joint name="Costovertebral_T9_R_3900018" type="ball" />
-                          <geom class="bone" name="T_Rib9_R_bone" mesh="T_Rib9_R_bone" />
-                          <geom class="flesh" name="T_Rib9_R_flesh" mesh="T_Rib9_R_flesh" />
-                        </body>
-                        <body name="T_T8" pos="-0.0082382 0 0.0210863" childclass="occupant">
-                          <inertial pos="-0.0206501417 -0.00231272046 -0.000645842271" mass="0.0991374388" fullinertia="9.18529701e-05 8.98269264e-05 0.00014621623 1.27579328e-05 -2.54700193e-05 1.40634013e-07" />
-                          <joint name="T_J_T8-T9_3800009_tr" type="slide" axis="-0.343328335 0 0.939215446" />
-                          <joint name="T_J_T8-T9_3800009_ts" type="slide" axis="0.939215446 0 0.343328335" />
-                          <joint name="T_J_T8-T9_3800009_tt" type="slide" axis="0 1 0" />
-                          <joint name="T_J_T8-T9_3800009_rr" type="hinge" axis="-0.343328335 0 0.939215446" />
-                          <joint name="T_J_T8-T9_3800009_rs" type="hinge" axis="0.939215446 0 0.343328335" />
-                          <joint name="T_J_T8-T9_3800009_rt" type="hinge" axis="0 1 0" />
-                          <geom class="bone" name="T_T8_bone" mesh="T_T8_bone" />
-                          <geom class="flesh" name="T_T8_flesh" mesh="T_T8_flesh" />
-                          <site class="landmark" name="LM_T8" pos="-0.0038777 0 0.0106078" />
-                          <body name="T_Rib8_L" pos="-0.0068448 0.016 0.0139539" childclass="occupant">
-                            <inertial pos="0.0568478257 0.0858312197 -0.0125699905" mass="0.299829084" fullinertia="0.000321439078 0.000938541735 0.00114365217 -7.04189027e-05 -9.44513251e-05 -1.5980662e-05" />
-                            <joint name="Costovertebral_T8_L_3900015" type="ball" />
-                            <geom class="bone" name="T_Rib8_L_bone" mesh="T_Rib8_L_bone" />
-                            <geom class="flesh" name="T_Rib8_L_flesh" mesh="T_Rib8_L_flesh" />
-                          </body>
-                          <body name="T_Rib8_R" pos="-0.0068448 -0.016 0.0139539" childclass="occupant">
-                            <inertial pos="0.0561178936 -0.0880826338 -0.0109057075" mass="0.284914469" fullinertia="0.000284173226 0.00091591299 0.00109583044 7.61727384e-05 -9.63623864e-05 1.99502615e-06" />
-                            <joint name="Costovertebral_T8_R_3900016" type="ball" />
-                            <geom class="bone" name="T_Rib8_R_bone" mesh="T_Rib8_R_bone" />
-                            <geom class="flesh" name="T_Rib8_R_flesh" mesh="T_Rib8_R_flesh" />
-                          </body>
-                          <body name="T_T7" pos="-0.0072724 0 0.0213451" childclass="occupant">
-                            <inertial pos="-0.0321716222 -0.00166220559 -0.00354060482" mass="0.178319902" fullinertia="0.000189782835 0.000187907333 0.000271267608 1.98671146e-05 -3.20832433e-05 1.9904288e-06" />
-                            <joint name="T_J_T7-T8_3800010_tr" type="slide" axis="-0.301450571 0 0.953481805" />
-                            <joint name="T_J_T7-T8_3800010_ts" type="slide" axis="0.953481805 0 0.301450571" />
-                            <joint name="T_J_T7-T8_3800010_tt" type="slide" axis="0 1 0" />
-                            <joint name="T_J_T7-T8_3800010_rr" type="hinge" axis="-0.301450571 0 0.953481805" />
-                            <joint name="T_J_T7-T8_3800010_rs" type="hinge" axis="0.953481805 0 0.301450571" />
-                            <joint name="T_J_T7-T8_3800010_rt" type="hinge" axis="0 1 0" />
-                            <geom class="bone" name="T_T7_bone" mesh="T_T7_bone" />
-                            <geom class="flesh" name="T_T7_flesh" mesh="T_T7_flesh" />
-                            <body name="T_Rib7_L" pos="-0.0063618 0.0155 0.0140833" childclass="occupant">
-                              <inertial pos="0.0543169871 0.0823816471 -0.00762438526" mass="0.333062368" fullinertia="0.000391380074 0.00115564321 0.00135767167 -8.4151302e-05 -0.00011411758 -2.7564461e-05" />
-                              <joint name="Costovertebral_T7_L_3900013" type="ball" />
-                              <geom class="bone" name="T_Rib7_L_bone" mesh="T_Rib7_L_bone" />
-                              <geom class="flesh" name="T_Rib7_L_flesh" mesh="T_Rib7_L_flesh" />
-                            </body>
-                            <body name="T_Rib7_R" pos="-0.0063618 -0.0155 0.0140833" childclass="occupant">
-                              <inertial pos="0.0540713834 -0.0832158557 -0.0061834551" mass="0.326901082" fullinertia="0.000372230271 0.00115559434 0.00135340215 9.31269728e-05 -0.000107783222 1.39805151e-05" />
-                              <joint name="Costovertebral_T7_R_3900014" type="ball" />
-                              <geom class="bone" name="T_Rib7_R_bone" mesh="T_Rib7_R_bone" />
-                              <geom class="flesh" name="T_Rib7_R_flesh" mesh="T_Rib7_R_flesh" />
-                            </body>
-                            <body name="T_T6" pos="-0.0058234 0 0.0217333" childclass="occupant">
-                              <inertial pos="-0.0190654618 -0.000289858491 0.00357263485" mass="0.105293518" fullinertia="5.50646215e-05 0.000114275788 0.000127648832 3.15441081e-06 -3.1647359e-05 -3.87895143e-06" />
-                              <joint name="T_J_T6-T7_3800011_tr" type="slide" axis="-0.215669223 0 0.97646648" />
-                              <joint name="T_J_T6-T7_3800011_ts" type="slide" axis="0.97646648 0 0.215669223" />
-                              <joint name="T_J_T6-T7_3800011_tt" type="slide" axis="0 1 0" />
-                              <joint name="T_J_T6-T7_3800011_rr" type="hinge" axis="-0.215669223 0 0.97646648" />
-                              <joint name="T_J_T6-T7_3800011_rs" type="hinge" axis="0.97646648 0 0.215669223" />
-                              <joint name="T_J_T6-T7_3800011_rt" type="hinge" axis="0 1 0" />
-                              <geom class="bone" name="T_T6_bone" mesh="T_T6_bone" />
-                              <geom class="flesh" name="T_T6_flesh" mesh="T_T6_flesh" />
-                              <body name="T_Rib6_L" pos="-0.0053959 0.015 0.0143422" childclass="occupant">
-                                <inertial pos="0.0743425388 0.0825304396 -0.00689623826" mass="0.263888319" fullinertia="0.000330499566 0.000714906307 0.00088719271 9.38725306e-06 -0.000132709082 -1.72189586e-05" />
-                                <joint name="Costovertebral_T6_L_3900011" type="ball" />
-                                <geom class="bone" name="T_Rib6_L_bone" mesh="T_Rib6_L_bone" />
-                                <geom class="flesh" name="T_Rib6_L_flesh" mesh="T_Rib6_L_flesh" />
+        <body name="T_Rib8_R" pos="0.0004276 -0.016 -0.0073912" childclass="occupant">
+          <inertial pos="0.0561178936 -0.0880826338 -0.0109057075" mass="0.284914469" fullinertia="0.000284173226 0.00091591299 0.00109583044 7.61727384e-05 -9.63623864e-05 1.99502615e-06" />
+          <joint name="Costovertebral_T8_R_3900016" type="ball" />
+          <geom class="bone" name="T_Rib8_R_bone" mesh="T_Rib8_R_bone" />
+          <geom class="flesh" name="T_Rib8_R_flesh" mesh="T_Rib8_R_flesh" />
+        </body>
+        <body name="T_T9" pos="0.0072724 0 -0.0213451" childclass="occupant">
+          <inertial pos="-0.0207933341 -0.000582477013 -0.0255039853" mass="0.121729517" fullinertia="9.61589774e-05 0.000104767842 0.000150630354 5.51958894e-06 -3.49075466e-05 -3.09470457e-07" />
+          <joint name="T_J_T8-T9_3800009_rt" type="hinge" axis="0 -1 0" />
+          <joint name="T_J_T8-T9_3800009_rs" type="hinge" axis="-0.939215446 0 -0.343328335" />
+          <joint name="T_J_T8-T9_3800009_rr" type="hinge" axis="0.343328335 0 -0.939215446" />
+          <joint name="T_J_T8-T9_3800009_tt" type="slide" axis="0 -1 0" />
+          <joint name="T_J_T8-T9_3800009_ts" type="slide" axis="-0.939215446 0 -0.343328335" />
+          <joint name="T_J_T8-T9_3800009_tr" type="slide" axis="0.343328335 0 -0.939215446" />
+          <geom class="bone" name="T_T9_bone" mesh="T_T9_bone" />
+          <geom class="flesh" name="T_T9_flesh" mesh="T_T9_flesh" />
+          <body name="T_Rib9_L" pos="0.0009105 0.0165 -0.0072618" childclass="occupant">
+            <inertial pos="0.0472059491 0.0754601176 -0.0175729484" mass="0.299531307" fullinertia="0.000354652863 0.000877164375 0.00116941516 -0.00010608566 -5.06854103e-05 -3.21620288e-05" />
+            <joint name="Costovertebral_T9_L_3900017" type="ball" />
+            <geom class="bone" name="T_Rib9_L_bone" mesh="T_Rib9_L_bone" />
+            <geom class="flesh" name="T_Rib9_L_flesh" mesh="T_Rib9_L_flesh" />
+          </body>
+          <body name="T_Rib9_R" pos="0.0009105 -0.0165 -0.0072618" childclass="occupant">
+            <inertial pos="0.0430306314 -0.0862456911 -0.0163142431" mass="0.265002312" fullinertia="0.000278187033 0.00082368665 0.00104297931 0.0001722192 -5.0034648e-05 6.01896792e-06" />
+            <joint name="Costovertebral_T9_R_3900018" type="ball" />
+            <geom class="bone" name="T_Rib9_R_bone" mesh="T_Rib9_R_bone" />
+            <geom class="flesh" name="T_Rib9_R_flesh" mesh="T_Rib9_R_flesh" />
+          </body>
+          <body name="T_T10" pos="0.0082382 0 -0.0210863" childclass="occupant">
+            <inertial pos="-0.0102064898 -0.00141692026 -0.0227812806" mass="0.171722282" fullinertia="0.000148171298 0.000185736449 0.000236799265 1.35498991e-05 -6.65682098e-05 6.6238898e-06" />
+            <joint name="T_J_T9-T10_3800008_rt" type="hinge" axis="0 -1 0" />
+            <joint name="T_J_T9-T10_3800008_rs" type="hinge" axis="-0.923246359 0 -0.384208485" />
+            <joint name="T_J_T9-T10_3800008_rr" type="hinge" axis="0.384208485 0 -0.923246359" />
+            <joint name="T_J_T9-T10_3800008_tt" type="slide" axis="0 -1 0" />
+            <joint name="T_J_T9-T10_3800008_ts" type="slide" axis="-0.923246359 0 -0.384208485" />
+            <joint name="T_J_T9-T10_3800008_tr" type="slide" axis="0.384208485 0 -0.923246359" />
+            <geom class="bone" name="T_T10_bone" mesh="T_T10_bone" />
+            <geom class="flesh" name="T_T10_flesh" mesh="T_T10_flesh" />
+            <site class="landmark" name="LM_T10" pos="0.0043606 0 -0.0104784" />
+            <body name="T_Rib10_L" pos="0.0013935 0.017 -0.0071324" childclass="occupant">
+              <inertial pos="0.0652745392 0.0756445919 -0.0272218918" mass="0.632680366" fullinertia="0.000838500849 0.00196645354 0.00231387451 4.35785864e-07 0.000234204727 -9.98447795e-05" />
+              <joint name="Costovertebral_T10_L_3900019" type="ball" />
+              <geom class="bone" name="T_Rib10_L_bone" mesh="T_Rib10_L_bone" />
+              <geom class="flesh" name="T_Rib10_L_flesh" mesh="T_Rib10_L_flesh" />
+            </body>
+            <body name="T_Rib10_R" pos="0.0013935 -0.017 -0.0071324" childclass="occupant">
+              <inertial pos="0.0609642242 -0.0813903516 -0.0264806418" mass="0.562451209" fullinertia="0.000687607651 0.00181637231 0.00202551614 0.000120780889 0.000226026056 1.00230974e-07" />
+              <joint name="Costovertebral_T10_R_3900020" type="ball" />
+              <geom class="bone" name="T_Rib10_R_bone" mesh="T_Rib10_R_bone" />
+              <geom class="flesh" name="T_Rib10_R_flesh" mesh="T_Rib10_R_flesh" />
+            </body>
+            <body name="T_T11" pos="0.0092042 0 -0.0208274" childclass="occupant">
+              <inertial pos="0.0122750639 -0.00583468102 -0.0152853979" mass="0.359843816" fullinertia="0.000431055671 0.000657411217 0.000704678663 5.58313157e-05 -0.000239621954 4.01709289e-05" />
+              <joint name="T_J_T10-T11_3800007_rt" type="hinge" axis="0 -1 0" />
+              <joint name="T_J_T10-T11_3800007_rs" type="hinge" axis="-0.905713018 0 -0.423891412" />
+              <joint name="T_J_T10-T11_3800007_rr" type="hinge" axis="0.423891412 0 -0.905713018" />
+              <joint name="T_J_T10-T11_3800007_tt" type="slide" axis="0 -1 0" />
+              <joint name="T_J_T10-T11_3800007_ts" type="slide" axis="-0.905713018 0 -0.423891412" />
+              <joint name="T_J_T10-T11_3800007_tr" type="slide" axis="0.423891412 0 -0.905713018" />
+              <geom class="bone" name="T_T11_bone" mesh="T_T11_bone" />
+              <geom class="flesh" name="T_T11_flesh" mesh="T_T11_flesh" />
+              <body name="T_Rib11_L" pos="0.0018764 0.0175 -0.007003" childclass="occupant">
+                <inertial pos="0.00998956833 0.0765122389 -0.0301040785" mass="0.270073088" fullinertia="0.000228595557 0.000300181423 0.000417091384 -7.50450919e-05 6.79985686e-06 -4.7382026e-06" />
+                <joint name="Costovertebral_T11_L_3900021" type="ball" />
+                <geom class="bone" name="T_Rib11_L_bone" mesh="T_Rib11_L_bone" />
+                <geom class="flesh" name="T_Rib11_L_flesh" mesh="T_Rib11_L_flesh" />
+              </body>
+              <body name="T_Rib11_R" pos="0.0018764 -0.0175 -0.007003" childclass="occupant">
+                <inertial pos="0.00894481463 -0.0751218712 -0.0299425557" mass="0.263815421" fullinertia="0.000222569354 0.000292497482 0.000399497685 7.94950474e-05 9.24280162e-06 -2.56581342e-05" />
+                <joint name="Costovertebral_T11_R_3900022" type="ball" />
+                <geom class="bone" name="T_Rib11_R_bone" mesh="T_Rib11_R_bone" />
+                <geom class="flesh" name="T_Rib11_R_flesh" mesh="T_Rib11_R_flesh" />
+              </body>
+              <body name="T_T12" pos="0.0101701 0 -0.0205687" childclass="occupant">
+                <inertial pos="0.0111668062 -0.003967574 -0.0220116739" mass="0.202757757" fullinertia="0.00022148113 0.000395978589 0.000405678225 2.74197678e-05 -0.000143878958 1.77190086e-05" />
+                <joint name="T_J_T11-T12_3800006_rt" type="hinge" axis="0 -1 0" />
+                <joint name="T_J_T11-T12_3800006_rs" type="hinge" axis="-0.886776627 0 -0.462198242" />
+                <joint name="T_J_T11-T12_3800006_rr" type="hinge" axis="0.462198242 0 -0.886776627" />
+                <joint name="T_J_T11-T12_3800006_tt" type="slide" axis="0 -1 0" />
+                <joint name="T_J_T11-T12_3800006_ts" type="slide" axis="-0.886776627 0 -0.462198242" />
+                <joint name="T_J_T11-T12_3800006_tr" type="slide" axis="0.462198242 0 -0.886776627" />
+                <geom class="bone" name="T_T12_bone" mesh="T_T12_bone" />
+                <geom class="flesh" name="T_T12_flesh" mesh="T_T12_flesh" />
+                <site class="landmark" name="LM_T12" pos="0.0053265 0 -0.0102196" />
+                <body name="T_L1" pos="0.012236 0 -0.024415" childclass="occupant">
+                  <inertial pos="0.0103854801 -0.00844663602 -0.0144029876" mass="0.313190006" fullinertia="0.000549985604 0.000624028066 0.000922206863 0.00010624653 -0.000201285146 4.02851233e-05" />
+                  <joint name="T_J_T12-L1_3800005_rt" type="hinge" axis="0 -1 0" />
+                  <joint name="T_J_T12-L1_3800005_rs" type="hinge" axis="-0.899144378 0 -0.437652131" />
+                  <joint name="T_J_T12-L1_3800005_rr" type="hinge" axis="0.437652131 0 -0.899144378" />
+                  <joint name="T_J_T12-L1_3800005_tt" type="slide" axis="0 -1 0" />
+                  <joint name="T_J_T12-L1_3800005_ts" type="slide" axis="-0.899144378 0 -0.437652131" />
+                  <joint name="T_J_T12-L1_3800005_tr" type="slide" axis="0.437652131 0 -0.899144378" />
+                  <geom class="bone" name="T_L1_bone" mesh="T_L1_bone" />
+                  <geom class="flesh" name="T_L1_flesh" mesh="T_L1_flesh" />
+                  <site class="landmark" name="LM_L1" pos="0.0069094 0 -0.0141954" />
+                  <body name="T_L2" pos="0.0135948 0 -0.0294861" childclass="occupant">
+                    <inertial pos="0.0300303127 -0.0028431274 -0.014540165" mass="1.09604814" fullinertia="0.00212838141 0.00318049218 0.00432370148 0.000158695557 -0.000544281725 3.14284614e-05" />
+                    <joint name="T_J_L1-L2_3800004_rt" type="hinge" axis="0 -1 0" />
+                    <joint name="T_J_L1-L2_3800004_rs" type="hinge" axis="-0.916252555 0 -0.400601117" />
+                    <joint name="T_J_L1-L2_3800004_rr" type="hinge" axis="0.400601117 0 -0.916252555" />
+                    <joint name="T_J_L1-L2_3800004_tt" type="slide" axis="0 -1 0" />
+                    <joint name="T_J_L1-L2_3800004_ts" type="slide" axis="-0.916252555 0 -0.400601117" />
+                    <joint name="T_J_L1-L2_3800004_tr" type="slide" axis="0.400601117 0 -0.916252555" />
+                    <geom class="bone" name="T_L2_bone" mesh="T_L2_bone" />
+                    <geom class="flesh" name="T_L2_flesh" mesh="T_L2_flesh" />
+                    <site class="landmark" name="LM_L2" pos="0.0066853 0 -0.0152908" />
+                    <body name="T_L3" pos="0.0119217 0 -0.0309697" childclass="occupant">
+                      <inertial pos="0.0357080693 -0.00344616307 -0.0160154944" mass="0.86437022" fullinertia="0.00237602174 0.00280836487 0.00465085518 8.91928243e-05 -0.000522769405 4.43166647e-06" />
+                      <joint name="T_J_L2-L3_3800003_rt" type="hinge" axis="0 -1 0" />
+                      <joint name="T_J_L2-L3_3800003_rs" type="hinge" axis="-0.948502142 0 -0.316770715" />
+                      <joint name="T_J_L2-L3_3800003_rr" type="hinge" axis="0.316770715 0 -0.948502142" />
+                      <joint name="T_J_L2-L3_3800003_tt" type="slide" axis="0 -1 0" />
+                      <joint name="T_J_L2-L3_3800003_ts" type="slide" axis="-0.948502142 0 -0.316770715" />
+                      <joint name="T_J_L2-L3_3800003_tr" type="slide" axis="0.316770715 0 -0.948502142" />
+                      <geom class="bone" name="T_L3_bone" mesh="T_L3_bone" />
+                      <geom class="flesh" name="T_L3_flesh" mesh="T_L3_flesh" />
+                      <body name="T_L4" pos="0.0075751 0 -0.0321344" childclass="occupant">
+                        <inertial pos="0.0508437683 -0.00627035978 -0.0209315019" mass="0.854520067" fullinertia="0.00161154315 0.00264197449 0.00364525951 5.74391203e-05 -4.80289946e-05 -2.68065365e-05" />
+                        <joint name="T_J_L3-L4_3800002_rt" type="hinge" axis="0 -1 0" />
+                        <joint name="T_J_L3-L4_3800002_rs" type="hinge" axis="-0.990052231 0 -0.140700317" />
+                        <joint name="T_J_L3-L4_3800002_rr" type="hinge" axis="0.140700317 0 -0.990052231" />
+                        <joint name="T_J_L3-L4_3800002_tt" type="slide" axis="0 -1 0" />
+                        <joint name="T_J_L3-L4_3800002_ts" type="slide" axis="-0.990052231 0 -0.140700317" />
+                        <joint name="T_J_L3-L4_3800002_tr" type="slide" axis="0.140700317 0 -0.990052231" />
+                        <geom class="bone" name="T_L4_bone" mesh="T_L4_bone" />
+                        <geom class="flesh" name="T_L4_flesh" mesh="T_L4_flesh" />
+                        <site class="landmark" name="LM_L4" pos="0.0023387 0 -0.0164554" />
+                        <body name="T_L5" pos="0.0027455 0 -0.0334284" childclass="occupant">
+                          <inertial pos="-0.00305014619 -0.00213730698 -0.0205806297" mass="0.508459478" fullinertia="0.000830409007 0.000799137149 0.00142195732 5.49461712e-05 8.50418864e-05 -4.81639155e-06" />
+                          <joint name="T_J_L4-L5_3800001_rt" type="hinge" axis="0 -1 0" />
+                          <joint name="T_J_L4-L5_3800001_rs" type="hinge" axis="-0.999712916 0 -0.0239600699" />
+                          <joint name="T_J_L4-L5_3800001_rr" type="hinge" axis="0.0239600699 0 -0.999712916" />
+                          <joint name="T_J_L4-L5_3800001_tt" type="slide" axis="0 -1 0" />
+                          <joint name="T_J_L4-L5_3800001_ts" type="slide" axis="-0.999712916 0 -0.0239600699" />
+                          <joint name="T_J_L4-L5_3800001_tr" type="slide" axis="0.0239600699 0 -0.999712916" />
+                          <geom class="bone" name="T_L5_bone" mesh="T_L5_bone" />
+                          <geom class="flesh" name="T_L5_flesh" mesh="T_L5_flesh" />
+                          <body name="P_Sacrum" pos="0.0006149 0 -0.0293407" childclass="occupant">
+                            <inertial pos="0.060929532 0.000315361738 -0.0634404545" mass="12.0848729" fullinertia="0.150661811 0.104203217 0.138240444 0.00012183782 -0.00277375805 -0.000765815868" />
+                            <joint name="P_J_L5-S1_4800001_rt" type="hinge" axis="0 -1 0" />
+                            <joint name="P_J_L5-S1_4800001_rs" type="hinge" axis="-0.999858534 0 -0.0168199753" />
+                            <joint name="P_J_L5-S1_4800001_rr" type="hinge" axis="0.0168199753 0 -0.999858534" />
+                            <joint name="P_J_L5-S1_4800001_tt" type="slide" axis="0 -1 0" />
+                            <joint name="P_J_L5-S1_4800001_ts" type="slide" axis="-0.999858534 0 -0.0168199753" />
+                            <joint name="P_J_L5-S1_4800001_tr" type="slide" axis="0.0168199753 0 -0.999858534" />
+                            <geom class="bone" name="P_Sacrum_bone" mesh="P_Sacrum_bone" />
+                            <geom class="flesh" name="P_Sacrum_flesh" mesh="P_Sacrum_flesh" />
+                            <site class="landmark" name="LM_SACRUM" pos="-0.0149508 0 -0.0485229" />
+                            <site class="landmark" name="LM_H_POINT" pos="0.0834585 0 -0.0873766" />
+                            <site class="landmark" name="LM_H_POINT_L" pos="0.0834585 0.084 -0.0873766" />
+                            <site class="landmark" name="LM_ASIS_L" pos="0.1092561 0.117 -0.0059243" />
+                            <site class="landmark" name="LM_H_POINT_R" pos="0.0834585 -0.084 -0.0873766" />
+                            <site class="landmark" name="LM_ASIS_R" pos="0.1092561 -0.117 -0.0059243" />
+                            <body name="LLX_Femur" pos="0.0834585 0.084 -0.0873766" childclass="occupant">
+                              <inertial pos="0.171779253 0.0198520214 0.0247689505" mass="7.09632907" fullinertia="0.0326273242 0.105324618 0.104920092 0.0174988743 -0.0183589731 0.00467840372" />
+                              <joint name="Hip_L_9900001_x" type="hinge" axis="0 -1 0" limited="true" range="-1.83259571 0.680678408" solimplimit="0.9 0.9 0.001 0.5 2" solreflimit="-121.16235 -22.0147541" />
+                              <joint name="Hip_L_9900001_y" type="hinge" axis="0.965925867 0 0.258818893" limited="true" range="-0.558505361 0.785398163" solimplimit="0.9 0.9 0.001 0.5 2" solreflimit="-127.384406 -22.5729401" />
+                              <joint name="Hip_L_9900001_z" type="hinge" axis="-0.258818893 0 0.965925867" limited="true" range="-0.558505361 0.610865238" solimplimit="0.9 0.9 0.001 0.5 2" solreflimit="-74.4645056 -17.2585637" />
+                              <geom class="bone" name="LLX_Femur_bone" mesh="LLX_Femur_bone" />
+                              <geom class="flesh" name="LLX_Femur_flesh" mesh="LLX_Femur_flesh" />
+                              <site class="landmark" name="LM_PATELLA_L" pos="0.3711238 0.0086514 0.1045937" />
+                              <site class="landmark" name="LM_KNEE_JC_L" pos="0.3485285 0.007998 0.061455" />
+                              <body name="LLX_Tibia" pos="0.3485285 0.007998 0.061455" childclass="occupant">
+                                <inertial pos="0.143324142 0.00590940657 -0.197490669" mass="3.79017692" fullinertia="0.0616221273 0.0936044405 0.0371902952 -0.000822171429 0.0410633526 0.000913564597" />
+                                <joint name="Knee_L_9900002" type="hinge" axis="0 1 0" limited="true" range="-1.13446401 1.20427718" solimplimit="0.9 0.9 0.001 0.5 2" solreflimit="-78.3395198 -17.701923" />
+                                <geom class="bone" name="LLX_Tibia_bone" mesh="LLX_Tibia_bone" />
+                                <geom class="flesh" name="LLX_Tibia_flesh" mesh="LLX_Tibia_flesh" />
+                                <site class="landmark" name="LM_ANKLE_JC_L" pos="0.241644 0.0059993 -0.3451035" />
                               </body>
-                              <body name="T_Rib6_R" pos="-0.0053959 -0.015 0.0143422" childclass="occupant">
-                                <inertial pos="0.0736382017 -0.0830014761 -0.00561217883" mass="0.259977857" fullinertia="0.000322423252 0.000724243464 0.000899380208 -1.00313472e-06 -0.00012036162 7.99812012e-06" />
-                                <joint name="Costovertebral_T6_R_3900012" type="ball" />
-                                <geom class="bone" name="T_Rib6_R_bone" mesh="T_Rib6_R_bone" />
-                                <geom class="flesh" name="T_Rib6_R_flesh" mesh="T_Rib6_R_flesh" />
-                              </body>
-                              <body name="T_T5" pos="-0.0043745 0 0.0221216" childclass="occupant">
-                                <inertial pos="-0.0241370357 -0.00191034195 0.00392636558" mass="0.0926723142" fullinertia="8.46282734e-05 8.22648367e-05 0.000136078056 7.89651305e-06 -2.34566223e-05 -1.94433415e-06" />
-                                <joint name="T_J_T5-T6_3800012_tr" type="slide" axis="-0.172279664 0 0.985048079" />
-                                <joint name="T_J_T5-T6_3800012_ts" type="slide" axis="0.985048079 0 0.172279664" />
-                                <joint name="T_J_T5-T6_3800012_tt" type="slide" axis="0 1 0" />
-                                <joint name="T_J_T5-T6_3800012_rr" type="hinge" axis="-0.172279664 0 0.985048079" />
-                                <joint name="T_J_T5-T6_3800012_rs" type="hinge" axis="0.985048079 0 0.172279664" />
-                                <joint name="T_J_T5-T6_3800012_rt" type="hinge" axis="0 1 0" />
-                                <geom class="bone" name="T_T5_bone" mesh="T_T5_bone" />
-                                <geom class="flesh" name="T_T5_flesh" mesh="T_T5_flesh" />
-                                <body name="T_Rib5_L" pos="-0.0049129 0.0145 0.0144715" childclass="occupant">
-                                  <inertial pos="0.0634575343 0.0783360146 -0.00185877211" mass="0.449462465" fullinertia="0.000532956215 0.00149685587 0.0017058387 2.64044001e-05 -0.000232100862 -4.79360872e-06" />
-                                  <joint name="Costovertebral_T5_L_3900009" type="ball" />
-                                  <geom class="bone" name="T_Rib5_L_bone" mesh="T_Rib5_L_bone" />
-                                  <geom class="flesh" name="T_Rib5_L_flesh" mesh="T_Rib5_L_flesh" />
-                                  <body name="LUX_Scapula" pos="-0.0123098 0.0529788 -0.011484" childclass="occupant">
-                                    <inertial pos="0.000426601421 0.0352428544 0.0320606067" mass="0.46131741" fullinertia="0.00169404551 0.00164080525 0.00125997255 -0.000393786539 -0.000285423619 -0.00027189119" />
-                                    <joint name="Scapulothoracic_L_7900003_x" type="hinge" axis="0.343111226 0.333191191 -0.878213139" limited="true" range="-0.523598776 0.523598776" solimplimit="0.9 0.9 0.001 0.5 2" solreflimit="-4140.15949 -128.688142" />
-                                    <joint name="Scapulothoracic_L_7900003_y" type="hinge" axis="-0.837552737 0.531751852 -0.125480603" limited="true" range="-0.305432619 0.305432619" solimplimit="0.9 0.9 0.001 0.5 2" solreflimit="-7134.10989 -168.92732" />
-                                    <joint name="Scapulothoracic_L_7900003_z" type="hinge" axis="0.425182431 0.778603621 0.461515224" limited="true" range="-0.174532925 0.174532925" solimplimit="0.9 0.9 0.001 0.5 2" solreflimit="-14671.5863 -242.252647" />
-                                    <geom class="bone" name="LUX_Scapula_bone" mesh="LUX_Scapula_bone" />
-                                    <geom class="flesh" name="LUX_Scapula_flesh" mesh="LUX_Scapula_flesh" />
-                                    <site class="landmark" name="LM_ACROMION_L" pos="0.0205727 0.1005212 0.1042848" />
-                                    <body name="LUX_Clavicle" pos="0.0201938 0.0925212 0.0979716" childclass="occupant">
-                                      <inertial pos="0.0520245534 -0.0839508701 -0.00573733483" mass="0.18244138" fullinertia="0.000409354011 0.000155541796 0.000482528787 0.000127205645 2.22623538e-05 -1.8444759e-06" />
-                                      <joint name="Acromioclavicular_L_7900002" type="ball" />
-                                      <geom class="bone" name="LUX_Clavicle_bone" mesh="LUX_Clavicle_bone" />
-                                      <geom class="flesh" name="LUX_Clavicle_flesh" mesh="LUX_Clavicle_flesh" />
-                                      <body name="T_Sternum" pos="0.054386 -0.1398042 -0.0132311" childclass="occupant">
-                                        <inertial pos="0.0873662714 -0.0220282986 -0.14234742" mass="2.79369687" fullinertia="0.0175122565 0.0164111975 0.0096324442 -9.3085418e-05 0.00510438546 -0.000196279472" />
-                                        <joint name="Sternoclavicular_L_7900001_2" type="hinge" axis="-0.965925532 0 -0.258820143" limited="true" range="-0.174532925 0.453785606" solimplimit="0.9 0.9 0.001 0.5 2" solreflimit="-973.800013 -62.4115378" />
-                                        <joint name="Sternoclavicular_L_7900001_1" type="hinge" axis="0.258820143 0 -0.965925532" limited="true" range="-0.261799388 0.261799388" solimplimit="0.9 0.9 0.001 0.5 2" solreflimit="-3375.66591 -116.200962" />
-                                        <geom class="bone" name="T_Sternum_bone" mesh="T_Sternum_bone" />
-                                        <geom class="flesh" name="T_Sternum_flesh" mesh="T_Sternum_flesh" />
-                                        <site class="landmark" name="LM_JUGULAR_NOTCH" pos="-0.0034136 -0.0201958 -0.0031339" />
-                                      </body>
-                                    </body>
-                                    <body name="LUX_Humerus" pos="0.0265441 0.0905212 0.0665443" childclass="occupant">
-                                      <inertial pos="0.0702359346 0.0153309993 -0.125960056" mass="2.04583121" fullinertia="0.0141498795 0.0166042101 0.00615327886 -0.000189060069 0.00574183025 -6.70652148e-05" />
-                                      <joint name="Glenohumeral_L_7900004_x" type="hinge" axis="0 -1 0" limited="true" range="-0.785398163 2.0943951" solimplimit="0.9 0.9 0.001 0.5 2" solreflimit="-5341.6311 -146.172926" />
-                                      <joint name="Glenohumeral_L_7900004_y" type="hinge" axis="0.965925867 0 0.258818893" limited="true" range="-0.261799388 1.30899694" solimplimit="0.9 0.9 0.001 0.5 2" solreflimit="-2476.72538 -99.5334191" />
-                                      <joint name="Glenohumeral_L_7900004_z" type="hinge" axis="-0.258818893 0 0.965925867" limited="true" range="-1.22173048 1.13446401" solimplimit="0.9 0.9 0.001 0.5 2" solreflimit="-4512.34548 -134.347988" />
-                                      <geom class="bone" name="LUX_Humerus_bone" mesh="LUX_Humerus_bone" />
-                                      <geom class="flesh" name="LUX_Humerus_flesh" mesh="LUX_Humerus_flesh" />
-                                      <site class="landmark" name="LM_SHOULDER_JC_L" pos="0 0 0" />
-                                      <body name="LUX_Ulna" pos="0.1268928 0.0353201 -0.2197846" childclass="occupant">
-                                        <inertial pos="0.130132682 -0.0664509654 -0.0471584181" mass="1.86127017" fullinertia="0.00571481423 0.0225103392 0.0241369232 0.00296156492 0.00387479038 -0.00133996938" />
-                                        <joint name="Humeroulnar_L_7900005" type="hinge" axis="-0.415689427 -0.829373856 -0.373284485" limited="true" range="-0.852418807 0.980176908" solimplimit="0.9 0.9 0.001 0.5 2" solreflimit="-642.481506 -50.6944378" />
-                                        <geom class="bone" name="LUX_Ulna_bone" mesh="LUX_Ulna_bone" />
-                                        <geom class="flesh" name="LUX_Ulna_flesh" mesh="LUX_Ulna_flesh" />
-                                        <site class="landmark" name="LM_ELBOW_JC_L" pos="0 0 0" />
-                                        <site class="landmark" name="LM_WRIST_JC_L" pos="0.2216238 -0.0780142 -0.0734673" />
-                                      </body>
-                                    </body>
-                                  </body>
-                                </body>
-                                <body name="T_Rib5_R" pos="-0.0049129 -0.0145 0.0144715" childclass="occupant">
-                                  <inertial pos="0.0607730928 -0.0782138635 -0.00133441481" mass="0.45765179" fullinertia="0.000517984897 0.00162261538 0.00183504166 -6.33061627e-06 -0.000240742564 -6.00002805e-06" />
-                                  <joint name="Costovertebral_T5_R_3900010" type="ball" />
-                                  <geom class="bone" name="T_Rib5_R_bone" mesh="T_Rib5_R_bone" />
-                                  <geom class="flesh" name="T_Rib5_R_flesh" mesh="T_Rib5_R_flesh" />
-                                  <body name="RUX_Scapula" pos="-0.0123098 -0.0529788 -0.011484" childclass="occupant">
-                                    <inertial pos="0.00123106905 -0.0361499148 0.0331286286" mass="0.449445571" fullinertia="0.00166078248 0.00160504715 0.00123092112 0.000380683676 -0.000268872473 0.000255945229" />
-                                    <joint name="Scapulothoracic_R_6900003_x" type="hinge" axis="0.343111226 -0.333191191 -0.878213139" limited="true" range="-0.523598776 0.523598776" solimplimit="0.9 0.9 0.001 0.5 2" solreflimit="-4255.75321 -130.472269" />
-                                    <joint name="Scapulothoracic_R_6900003_y" type="hinge" axis="0.837549426 0.531757914 0.125477009" limited="true" range="-0.305432619 0.305432619" solimplimit="0.9 0.9 0.001 0.5 2" solreflimit="-7011.89034 -167.474062" />
-                                    <joint name="Scapulothoracic_R_6900003_z" type="hinge" axis="0.425188952 -0.778599481 0.461516201" limited="true" range="-0.174532925 0.174532925" solimplimit="0.9 0.9 0.001 0.5 2" solreflimit="-15777.695 -251.21859" />
-                                    <geom class="bone" name="RUX_Scapula_bone" mesh="RUX_Scapula_bone" />
-                                    <geom class="flesh" name="RUX_Scapula_flesh" mesh="RUX_Scapula_flesh" />
-                                    <site class="landmark" name="LM_ACROMION_R" pos="0.0205727 -0.1005212 0.1042848" />
-                                    <body name="RUX_Clavicle" pos="0.0201938 -0.0925212 0.0979716" childclass="occupant">
-                                      <inertial pos="0.0523598239 0.0825001575 -0.00529858756" mass="0.180379467" fullinertia="0.000388753284 0.000151606773 0.000462794526 -0.000131845993 2.40884693e-05 -5.84431379e-06" />
-                                      <joint name="Acromioclavicular_R_6900002" type="ball" />
-                                      <geom class="bone" name="RUX_Clavicle_bone" mesh="RUX_Clavicle_bone" />
-                                      <geom class="flesh" name="RUX_Clavicle_flesh" mesh="RUX_Clavicle_flesh" />
-                                    </body>
-                                    <body name="RUX_Humerus" pos="0.0265441 -0.0905212 0.0665443" childclass="occupant">
-                                      <inertial pos="0.0690491526 -0.0171601966 -0.12259195" mass="1.99127848" fullinertia="0.0130989302 0.0156585922 0.00580287666 0.000354637437 0.00545383731 -0.000366870749" />
-                                      <joint name="Glenohumeral_R_6900004_x" type="hinge" axis="0 -1 0" limited="true" range="-0.785398163 2.0943951" solimplimit="0.9 0.9 0.001 0.5 2" solreflimit="-5680.97509 -150.744487" />
-                                      <joint name="Glenohumeral_R_6900004_y" type="hinge" axis="0.965925867 0 0.258818893" limited="true" range="-1.30899694 0.261799388" solimplimit="0.9 0.9 0.001 0.5 2" solreflimit="-2735.06369 -104.595673" />
-                                      <joint name="Glenohumeral_R_6900004_z" type="hinge" axis="-0.258818893 0 0.965925867" limited="true" range="-1.13446401 1.22173048" solimplimit="0.9 0.9 0.001 0.5 2" solreflimit="-4556.70697 -135.00677" />
-                                      <geom class="bone" name="RUX_Humerus_bone" mesh="RUX_Humerus_bone" />
-                                      <geom class="flesh" name="RUX_Humerus_flesh" mesh="RUX_Humerus_flesh" />
-                                      <site class="landmark" name="LM_SHOULDER_JC_R" pos="0 0 0" />
-                                      <body name="RUX_Ulna" pos="0.1268928 -0.0353201 -0.2197846" childclass="occupant">
-                                        <inertial pos="0.132359415 0.0649404158 -0.0471524201" mass="1.81904943" fullinertia="0.00551159437 0.0221208803 0.0235598663 -0.0031966548 0.0038892148 0.00133329162" />
-                                        <joint name="Humeroulnar_R_6900005" type="hinge" axis="0.415690203 -0.829375404 0.373280182" limited="true" range="-0.852418807 0.980176908" solimplimit="0.9 0.9 0.001 0.5 2" solreflimit="-694.127692 -52.6926064" />
-                                        <geom class="bone" name="RUX_Ulna_bone" mesh="RUX_Ulna_bone" />
-                                        <geom class="flesh" name="RUX_Ulna_flesh" mesh="RUX_Ulna_flesh" />
-                                        <site class="landmark" name="LM_ELBOW_JC_R" pos="0 0 0" />
-                                        <site class="landmark" name="LM_WRIST_JC_R" pos="0.2216238 0.0780142 -0.0734673" />
-                                      </body>
-                                    </body>
-                                  </body>
-                                </body>
-                                <body name="T_T4" pos="-0.0034086 0 0.0223804" childclass="occupant">
-                                  <inertial pos="-0.0348299944 -0.000855553057 -0.00741258756" mass="0.0713569799" fullinertia="4.2718458e-05 4.79816977e-05 4.53079228e-05 2.11076681e-06 -1.70007887e-05 2.59280208e-08" />
-                                  <joint name="T_J_T4-T5_3800013_tr" type="slide" axis="-0.128889859 0 0.991658915" />
-                                  <joint name="T_J_T4-T5_3800013_ts" type="slide" axis="0.991658915 0 0.128889859" />
-                                  <joint name="T_J_T4-T5_3800013_tt" type="slide" axis="0 1 0" />
-                                  <joint name="T_J_T4-T5_3800013_rr" type="hinge" axis="-0.128889859 0 0.991658915" />
-                                  <joint name="T_J_T4-T5_3800013_rs" type="hinge" axis="0.991658915 0 0.128889859" />
-                                  <joint name="T_J_T4-T5_3800013_rt" type="hinge" axis="0 1 0" />
-                                  <geom class="bone" name="T_T4_bone" mesh="T_T4_bone" />
-                                  <geom class="flesh" name="T_T4_flesh" mesh="T_T4_flesh" />
-                                  <site class="landmark" name="LM_T4" pos="-0.0014629 0 0.0112549" />
-                                  <body name="T_Rib4_L" pos="-0.00443 0.014 0.0146009" childclass="occupant">
-                                    <inertial pos="0.0436132109 0.0825360036 -0.00444745069" mass="0.2130206" fullinertia="0.000236348702 0.000253129582 0.000394994712 4.22564129e-06 -3.32626306e-05 -2.93328956e-05" />
-                                    <joint name="Costovertebral_T4_L_3900007" type="ball" />
-                                    <geom class="bone" name="T_Rib4_L_bone" mesh="T_Rib4_L_bone" />
-                                    <geom class="flesh" name="T_Rib4_L_flesh" mesh="T_Rib4_L_flesh" />
-                                  </body>
-                                  <body name="T_Rib4_R" pos="-0.00443 -0.014 0.0146009" childclass="occupant">
-                                    <inertial pos="0.0443383923 -0.0862800601 -0.00202483981" mass="0.190076412" fullinertia="0.000188990917 0.00022671475 0.000345971768 -1.05674972e-05 -2.61183386e-05 1.21693506e-05" />
-                                    <joint name="Costovertebral_T4_R_3900008" type="ball" />
-                                    <geom class="bone" name="T_Rib4_R_bone" mesh="T_Rib4_R_bone" />
-                                    <geom class="flesh" name="T_Rib4_R_flesh" mesh="T_Rib4_R_flesh" />
-                                  </body>
-                                  <body name="T_T3" pos="-0.0024427 0 0.0226392" childclass="occupant">
-                                    <inertial pos="-0.0282080631 -0.000370005089 0.00516954657" mass="0.13994408" fullinertia="0.000121061389 0.000112607663 0.00012349162 2.01891321e-06 -1.77617698e-05 -1.93568091e-06" />
-                                    <joint name="T_J_T3-T4_3800014_tr" type="slide" axis="-0.0857604977 0 0.996315782" />
-                                    <joint name="T_J_T3-T4_3800014_ts" type="slide" axis="0.996315782 0 0.0857604977" />
-                                    <joint name="T_J_T3-T4_3800014_tt" type="slide" axis="0 1 0" />
-                                    <joint name="T_J_T3-T4_3800014_rr" type="hinge" axis="-0.0857604977 0 0.996315782" />
-                                    <joint name="T_J_T3-T4_3800014_rs" type="hinge" axis="0.996315782 0 0.0857604977" />
-                                    <joint name="T_J_T3-T4_3800014_rt" type="hinge" axis="0 1 0" />
-                                    <geom class="bone" name="T_T3_bone" mesh="T_T3_bone" />
-                                    <geom class="flesh" name="T_T3_flesh" mesh="T_T3_flesh" />
-                                    <body name="T_Rib3_L" pos="-0.003947 0.0135 0.0147303" childclass="occupant">
-                                      <inertial pos="0.0766279267 0.0553345707 -0.0015245829" mass="0.170689031" fullinertia="0.000118010962 0.00027673699 0.000305460881 -4.74701782e-05 -5.74180695e-05 -2.15933548e-05" />
-                                      <joint name="Costovertebral_T3_L_3900005" type="ball" />
-                                      <geom class="bone" name="T_Rib3_L_bone" mesh="T_Rib3_L_bone" />
-                                      <geom class="flesh" name="T_Rib3_L_flesh" mesh="T_Rib3_L_flesh" />
-                                    </body>
-                                    <body name="T_Rib3_R" pos="-0.003947 -0.0135 0.0147303" childclass="occupant">
-                                      <inertial pos="0.0774678903 -0.0567444389 -0.000843919217" mass="0.168011913" fullinertia="0.00010397495 0.000260043973 0.000277753814 3.08500511e-05 -4.66862173e-05 1.33838274e-05" />
-                                      <joint name="Costovertebral_T3_R_3900006" type="ball" />
-                                      <geom class="bone" name="T_Rib3_R_bone" mesh="T_Rib3_R_bone" />
-                                      <geom class="flesh" name="T_Rib3_R_flesh" mesh="T_Rib3_R_flesh" />
-                                    </body>
-                                    <body name="T_T2" pos="-0.0019597 0 0.0227686" childclass="occupant">
-                                      <inertial pos="-0.0315763138 -0.000668598634 -0.00771391294" mass="0.0603241213" fullinertia="3.01055183e-05 4.87517097e-05 4.73961616e-05 1.07501441e-06 -1.30753322e-05 -1.06069001e-06" />
-                                      <joint name="T_J_T2-T3_3800015_tr" type="slide" axis="-0.0857604977 0 0.996315782" />
-                                      <joint name="T_J_T2-T3_3800015_ts" type="slide" axis="0.996315782 0 0.0857604977" />
-                                      <joint name="T_J_T2-T3_3800015_tt" type="slide" axis="0 1 0" />
-                                      <joint name="T_J_T2-T3_3800015_rr" type="hinge" axis="-0.0857604977 0 0.996315782" />
-                                      <joint name="T_J_T2-T3_3800015_rs" type="hinge" axis="0.996315782 0 0.0857604977" />
-                                      <joint name="T_J_T2-T3_3800015_rt" type="hinge" axis="0 1 0" />
-                                      <geom class="bone" name="T_T2_bone" mesh="T_T2_bone" />
-                                      <geom class="flesh" name="T_T2_flesh" mesh="T_T2_flesh" />
-                                      <body name="T_Rib2_L" pos="-0.003947 0.013 0.0147303" childclass="occupant">
-                                        <inertial pos="0.0154954637 0.0631751024 -0.00757734962" mass="0.117207475" fullinertia="8.13996877e-05 0.000129978267 0.0001369619 -7.35647721e-06 2.31253294e-05 3.03165508e-07" />
-                                        <joint name="Costovertebral_T2_L_3900003" type="ball" />
-                                        <geom class="bone" name="T_Rib2_L_bone" mesh="T_Rib2_L_bone" />
-                                        <geom class="flesh" name="T_Rib2_L_flesh" mesh="T_Rib2_L_flesh" />
-                                      </body>
-                                      <body name="T_Rib2_R" pos="-0.003947 -0.013 0.0147303" childclass="occupant">
-                                        <inertial pos="0.014165089 -0.0643390375 -0.00611397599" mass="0.11160881" fullinertia="7.55849959e-05 0.000120230047 0.000125870712 1.09004893e-05 2.1816118e-05 -4.90144177e-06" />
-                                        <joint name="Costovertebral_T2_R_3900004" type="ball" />
-                                        <geom class="bone" name="T_Rib2_R_bone" mesh="T_Rib2_R_bone" />
-                                        <geom class="flesh" name="T_Rib2_R_flesh" mesh="T_Rib2_R_flesh" />
-                                      </body>
-                                      <body name="T_T1" pos="-0.0018951 0 0.0225271" childclass="occupant">
-                                        <inertial pos="-0.0261134858 -0.00176802935 -0.00664680155" mass="0.0442227593" fullinertia="3.64948364e-05 4.36269202e-05 5.73273497e-05 3.62468317e-06 -1.03487858e-05 -3.83430322e-08" />
-                                        <joint name="T_J_T1-T2_3800016_tr" type="slide" axis="-0.0818503801 0 0.996644628" />
-                                        <joint name="T_J_T1-T2_3800016_ts" type="slide" axis="0.996644628 0 0.0818503801" />
-                                        <joint name="T_J_T1-T2_3800016_tt" type="slide" axis="0 1 0" />
-                                        <joint name="T_J_T1-T2_3800016_rr" type="hinge" axis="-0.0818503801 0 0.996644628" />
-                                        <joint name="T_J_T1-T2_3800016_rs" type="hinge" axis="0.996644628 0 0.0818503801" />
-                                        <joint name="T_J_T1-T2_3800016_rt" type="hinge" axis="0 1 0" />
-                                        <geom class="bone" name="T_T1_bone" mesh="T_T1_bone" />
-                                        <geom class="flesh" name="T_T1_flesh" mesh="T_T1_flesh" />
-                                        <site class="landmark" name="LM_T1" pos="-0.0009151 0 0.0111428" />
-                                        <body name="N_C7" pos="-0.000806 0 0.0156415" childclass="occupant">
-                                          <inertial pos="-0.00977429709 -1.37746956e-05 -0.00229300269" mass="0.144039096" fullinertia="0.000150303322 8.7678808e-05 0.000207818443 -2.74287738e-08 -1.61827526e-05 -7.28801805e-09" />
-                                          <joint name="C7_T1_2900001_x" type="hinge" axis="0 1 0" />
-                                          <joint name="C7_T1_2900001_y" type="hinge" axis="-0.999705928 0 0.0242499012" />
-                                          <joint name="C7_T1_2900001_z" type="hinge" axis="0.0242499012 0 0.999705928" />
-                                          <geom class="bone" name="N_C7_bone" mesh="N_C7_bone" />
-                                          <geom class="flesh" name="N_C7_flesh" mesh="N_C7_flesh" />
-                                          <site class="landmark" name="LM_C7" pos="0.0003206 0 0.0132162" />
-                                          <body name="N_C6" pos="0.0004684 0 0.0168131" childclass="occupant">
-                                            <inertial pos="-0.00880443942 3.57936853e-06 0.0129237893" mass="0.00595208491" fullinertia="6.57386127e-07 7.93650725e-07 1.33705671e-06 1.37861689e-10 -3.05699804e-08 -4.9378158e-11" />
-                                            <joint name="C6_C7_2900002_x" type="hinge" axis="0 1 0" />
-                                            <joint name="C6_C7_2900002_y" type="hinge" axis="-0.999155851 0 0.0410802405" />
-                                            <joint name="C6_C7_2900002_z" type="hinge" axis="0.0410802405 0 0.999155851" />
-                                            <geom class="bone" name="N_C6_bone" mesh="N_C6_bone" />
-                                            <geom class="flesh" name="N_C6_flesh" mesh="N_C6_flesh" />
-                                            <site class="landmark" name="LM_C6" pos="0.0005407 0 0.013152" />
-                                            <body name="N_C5" pos="0.0004802 0 0.0167515" childclass="occupant">
-                                              <inertial pos="0.00472080464 3.975547e-07 0.00698158617" mass="0.115418221" fullinertia="7.85559456e-05 3.56459992e-05 9.81495579e-05 8.75641269e-10 -5.44303427e-06 4.00212753e-11" />
-                                              <joint name="C5_C6_2900003_x" type="hinge" axis="0 1 0" />
-                                              <joint name="C5_C6_2900003_y" type="hinge" axis="-0.999858534 0 -0.0168199753" />
-                                              <joint name="C5_C6_2900003_z" type="hinge" axis="-0.0168199753 0 0.999858534" />
-                                              <geom class="bone" name="N_C5_bone" mesh="N_C5_bone" />
-                                              <geom class="flesh" name="N_C5_flesh" mesh="N_C5_flesh" />
-                                              <site class="landmark" name="LM_C5" pos="-0.0002169 0 0.0128906" />
-                                              <body name="N_C4" pos="-0.0004919 0 0.01648" childclass="occupant">
-                                                <inertial pos="-0.00579076223 -0.000575033524 0.0114675042" mass="0.00735444824" fullinertia="1.49446304e-06 2.41359252e-06 3.60711434e-06 1.55809713e-07 -2.71543378e-07 1.74262252e-08" />
-                                                <joint name="C4_C5_2900004_x" type="hinge" axis="0 1 0" />
-                                                <joint name="C4_C5_2900004_y" type="hinge" axis="-0.997079491 0 -0.076370727" />
-                                                <joint name="C4_C5_2900004_z" type="hinge" axis="-0.076370727 0 0.997079491" />
-                                                <geom class="bone" name="N_C4_bone" mesh="N_C4_bone" />
-                                                <geom class="flesh" name="N_C4_flesh" mesh="N_C4_flesh" />
-                                                <site class="landmark" name="LM_C4" pos="-0.0009683 0 0.0126418" />
-                                                <body name="N_C3" pos="-0.0016813 0 0.0161705" childclass="occupant">
-                                                  <inertial pos="-0.00627062223 -1.59526372e-08 0.0109554192" mass="0.095171037" fullinertia="5.50564694e-05 3.96962991e-05 5.58625555e-05 3.44907648e-09 1.83944324e-07 1.57650971e-09" />
-                                                  <joint name="C3_C4_2900005_x" type="hinge" axis="0 1 0" />
-                                                  <joint name="C3_C4_2900005_y" type="hinge" axis="-0.980189902 0 -0.19805998" />
-                                                  <joint name="C3_C4_2900005_z" type="hinge" axis="-0.19805998 0 0.980189902" />
-                                                  <geom class="bone" name="N_C3_bone" mesh="N_C3_bone" />
-                                                  <geom class="flesh" name="N_C3_flesh" mesh="N_C3_flesh" />
-                                                  <site class="landmark" name="LM_C3" pos="-0.0024622 0 0.012185" />
-                                                  <body name="N_C2" pos="-0.003609 0 0.0155974" childclass="occupant">
-                                                    <inertial pos="-0.0126535264 3.27815448e-06 0.0101446635" mass="0.00751548035" fullinertia="1.89364041e-06 1.17245309e-06 2.0373122e-06 2.69356694e-10 -3.0085194e-07 2.4024255e-10" />
-                                                    <joint name="C2_C3_2900006_x" type="hinge" axis="0 1 0" />
-                                                    <joint name="C2_C3_2900006_y" type="hinge" axis="-0.947899405 0 -0.3185698" />
-                                                    <joint name="C2_C3_2900006_z" type="hinge" axis="-0.3185698 0 0.947899405" />
-                                                    <geom class="bone" name="N_C2_bone" mesh="N_C2_bone" />
-                                                    <geom class="flesh" name="N_C2_flesh" mesh="N_C2_flesh" />
-                                                    <site class="landmark" name="LM_C2" pos="-0.0039602 0 0.0117836" />
-                                                    <body name="N_C1" pos="-0.0086506 0 0.0249745" childclass="occupant">
-                                                      <inertial pos="-0.00516018174 2.54876072e-06 0.000921034367" mass="0.0414016163" fullinertia="1.09086008e-05 2.6467994e-05 3.66512658e-05 -3.51818364e-08 1.12647121e-06 -8.90703764e-09" />
-                                                      <joint name="C1_C2_2900007_x" type="hinge" axis="0 1 0" />
-                                                      <joint name="C1_C2_2900007_y" type="hinge" axis="-0.942210902 0 -0.335020321" />
-                                                      <joint name="C1_C2_2900007_z" type="hinge" axis="-0.335020321 0 0.942210902" />
-                                                      <geom class="bone" name="N_C1_bone" mesh="N_C1_bone" />
-                                                      <geom class="flesh" name="N_C1_flesh" mesh="N_C1_flesh" />
-                                                      <body name="H_Skull" pos="-0.003712 0 0.0104396" childclass="occupant">
-                                                        <inertial pos="0.015041333 -3.46911624e-08 0.0427285258" mass="3.83279993" fullinertia="0.0124987521 0.0170203315 0.0137146331 -3.50091163e-07 0.0024333727 -5.38769651e-07" />
-                                                        <joint name="C0_C1_2900008_x" type="hinge" axis="0 1 0" />
-                                                        <joint name="C0_C1_2900008_y" type="hinge" axis="-0.942207746 0 -0.335029198" />
-                                                        <joint name="C0_C1_2900008_z" type="hinge" axis="-0.335029198 0 0.942207746" />
-                                                        <geom class="bone" name="H_Skull_bone" mesh="H_Skull_bone" />
-                                                        <geom class="flesh" name="H_Skull_flesh" mesh="H_Skull_flesh" />
-                                                        <site class="landmark" name="LM_HEAD_CG" pos="0.0137394 9e-07 0.0465314" />
-                                                        <site class="landmark" name="LM_OCCIPITAL_CONDYLES" pos="0 0 0" />
-                                                        <site class="landmark" name="LM_VERTEX" pos="-0.0176046 0 0.1236571" />
-                                                      </body>
-                                                    </body>
-                                                  </body>
-                                                </body>
-                                              </body>
-                                            </body>
-                                          </body>
-                                        </body>
-                                        <body name="T_Rib1_L" pos="-0.0038823 0.0125 0.0144889" childclass="occupant">
-                                          <inertial pos="0.0372691686 0.0343634467 -0.00301549479" mass="0.210784103" fullinertia="0.000172040061 0.000208274449 0.00027838246 5.87156333e-05 -2.18911416e-05 3.365557e-05" />
-                                          <joint name="Costovertebral_T1_L_3900001" type="ball" />
-                                          <geom class="bone" name="T_Rib1_L_bone" mesh="T_Rib1_L_bone" />
-                                          <geom class="flesh" name="T_Rib1_L_flesh" mesh="T_Rib1_L_flesh" />
-                                        </body>
-                                        <body name="T_Rib1_R" pos="-0.0038823 -0.0125 0.0144889" childclass="occupant">
-                                          <inertial pos="0.0374577445 -0.0349470516 -0.00235455071" mass="0.20319757" fullinertia="0.000165185965 0.000204988585 0.000273366917 -5.8565507e-05 -2.11824508e-05 -3.54811966e-05" />
-                                          <joint name="Costovertebral_T1_R_3900002" type="ball" />
-                                          <geom class="bone" name="T_Rib1_R_bone" mesh="T_Rib1_R_bone" />
-                                          <geom class="flesh" name="T_Rib1_R_flesh" mesh="T_Rib1_R_flesh" />
-                                        </body>
-                                      </body>
-                                    </body>
-                                  </body>
-                                </body>
+                            </body>
+                            <body name="RLX_Femur" pos="0.0834585 -0.084 -0.0873766" childclass="occupant">
+                              <inertial pos="0.171978254 -0.0196831151 0.0247592943" mass="7.08569023" fullinertia="0.0325651861 0.105001671 0.104546939 -0.0172818534 -0.0183476859 -0.00467528697" />
+                              <joint name="Hip_R_8900001_x" type="hinge" axis="0 -1 0" limited="true" range="-1.83259571 0.680678408" solimplimit="0.9 0.9 0.001 0.5 2" solreflimit="-121.275635 -22.0250435" />
+                              <joint name="Hip_R_8900001_y" type="hinge" axis="0.965925867 0 0.258818893" limited="true" range="-0.785398163 0.558505361" solimplimit="0.9 0.9 0.001 0.5 2" solreflimit="-127.412144 -22.5753975" />
+                              <joint name="Hip_R_8900001_z" type="hinge" axis="-0.258818893 0 0.965925867" limited="true" range="-0.610865238 0.558505361" solimplimit="0.9 0.9 0.001 0.5 2" solreflimit="-74.4679538 -17.2589633" />
+                              <geom class="bone" name="RLX_Femur_bone" mesh="RLX_Femur_bone" />
+                              <geom class="flesh" name="RLX_Femur_flesh" mesh="RLX_Femur_flesh" />
+                              <site class="landmark" name="LM_PATELLA_R" pos="0.3711238 -0.0086514 0.1045937" />
+                              <site class="landmark" name="LM_KNEE_JC_R" pos="0.3485285 -0.007998 0.061455" />
+                              <body name="RLX_Tibia" pos="0.3485285 -0.007998 0.061455" childclass="occupant">
+                                <inertial pos="0.143324253 -0.00592135454 -0.19749326" mass="3.79013843" fullinertia="0.0616211107 0.0936009908 0.0371887486 0.000828366629 0.0410618277 -0.000920917182" />
+                                <joint name="Knee_R_8900002" type="hinge" axis="0 1 0" limited="true" range="-1.13446401 1.20427718" solimplimit="0.9 0.9 0.001 0.5 2" solreflimit="-78.4275652 -17.7118678" />
+                                <geom class="bone" name="RLX_Tibia_bone" mesh="RLX_Tibia_bone" />
+                                <geom class="flesh" name="RLX_Tibia_flesh" mesh="RLX_Tibia_flesh" />
+                                <site class="landmark" name="LM_ANKLE_JC_R" pos="0.241644 -0.0059993 -0.3451035" />
                               </body>
                             </body>
                           </body>
@@ -666,6 +654,18 @@
                       </body>
                     </body>
                   </body>
+                </body>
+                <body name="T_Rib12_L" pos="0.0023594 0.018 -0.0068735" childclass="occupant">
+                  <inertial pos="0.0258519989 0.0589619127 -0.0361218514" mass="0.396440407" fullinertia="0.000552141714 0.000599241777 0.00068727956 -1.87210621e-05 6.05026935e-05 0.000164592957" />
+                  <joint name="Costovertebral_T12_L_3900023" type="ball" />
+                  <geom class="bone" name="T_Rib12_L_bone" mesh="T_Rib12_L_bone" />
+                  <geom class="flesh" name="T_Rib12_L_flesh" mesh="T_Rib12_L_flesh" />
+                </body>
+                <body name="T_Rib12_R" pos="0.0023594 -0.018 -0.0068735" childclass="occupant">
+                  <inertial pos="0.0246376017 -0.064293115 -0.0386361613" mass="0.374581582" fullinertia="0.000479036632 0.000563424514 0.000625745149 9.38830194e-05 8.39940746e-05 -0.000154754065" />
+                  <joint name="Costovertebral_T12_R_3900024" type="ball" />
+                  <geom class="bone" name="T_Rib12_R_bone" mesh="T_Rib12_R_bone" />
+                  <geom class="flesh" name="T_Rib12_R_flesh" mesh="T_Rib12_R_flesh" />
                 </body>
               </body>
             </body>
@@ -675,1476 +675,6 @@
     </body>
   </worldbody>
   <tendon>
-    <fixed name="Hip_L_9900001_x_law0" stiffness="100" springlength="0 0">
-      <joint joint="Hip_L_9900001_x" coef="1" />
-    </fixed>
-    <fixed name="Hip_L_9900001_x_law1" stiffness="-100" springlength="-1000000 0.01">
-      <joint joint="Hip_L_9900001_x" coef="1" />
-    </fixed>
-    <fixed name="Hip_L_9900001_x_law2" stiffness="-100" springlength="-0.01 1000000">
-      <joint joint="Hip_L_9900001_x" coef="1" />
-    </fixed>
-    <fixed name="Hip_L_9900001_y_law0" stiffness="100" springlength="0 0">
-      <joint joint="Hip_L_9900001_y" coef="1" />
-    </fixed>
-    <fixed name="Hip_L_9900001_y_law1" stiffness="-100" springlength="-1000000 0.01">
-      <joint joint="Hip_L_9900001_y" coef="1" />
-    </fixed>
-    <fixed name="Hip_L_9900001_y_law2" stiffness="-100" springlength="-0.01 1000000">
-      <joint joint="Hip_L_9900001_y" coef="1" />
-    </fixed>
-    <fixed name="Hip_L_9900001_z_law0" stiffness="100" springlength="0 0">
-      <joint joint="Hip_L_9900001_z" coef="1" />
-    </fixed>
-    <fixed name="Hip_L_9900001_z_law1" stiffness="-100" springlength="-1000000 0.01">
-      <joint joint="Hip_L_9900001_z" coef="1" />
-    </fixed>
-    <fixed name="Hip_L_9900001_z_law2" stiffness="-100" springlength="-0.01 1000000">
-      <joint joint="Hip_L_9900001_z" coef="1" />
-    </fixed>
-    <fixed name="Knee_L_9900002_law0" stiffness="100" springlength="0 0">
-      <joint joint="Knee_L_9900002" coef="1" />
-    </fixed>
-    <fixed name="Knee_L_9900002_law1" stiffness="-100" springlength="-1000000 0.01">
-      <joint joint="Knee_L_9900002" coef="1" />
-    </fixed>
-    <fixed name="Knee_L_9900002_law2" stiffness="-100" springlength="-0.01 1000000">
-      <joint joint="Knee_L_9900002" coef="1" />
-    </fixed>
-    <fixed name="Hip_R_8900001_x_law0" stiffness="100" springlength="0 0">
-      <joint joint="Hip_R_8900001_x" coef="1" />
-    </fixed>
-    <fixed name="Hip_R_8900001_x_law1" stiffness="-100" springlength="-1000000 0.01">
-      <joint joint="Hip_R_8900001_x" coef="1" />
-    </fixed>
-    <fixed name="Hip_R_8900001_x_law2" stiffness="-100" springlength="-0.01 1000000">
-      <joint joint="Hip_R_8900001_x" coef="1" />
-    </fixed>
-    <fixed name="Hip_R_8900001_y_law0" stiffness="100" springlength="0 0">
-      <joint joint="Hip_R_8900001_y" coef="1" />
-    </fixed>
-    <fixed name="Hip_R_8900001_y_law1" stiffness="-100" springlength="-1000000 0.01">
-      <joint joint="Hip_R_8900001_y" coef="1" />
-    </fixed>
-    <fixed name="Hip_R_8900001_y_law2" stiffness="-100" springlength="-0.01 1000000">
-      <joint joint="Hip_R_8900001_y" coef="1" />
-    </fixed>
-    <fixed name="Hip_R_8900001_z_law0" stiffness="100" springlength="0 0">
-      <joint joint="Hip_R_8900001_z" coef="1" />
-    </fixed>
-    <fixed name="Hip_R_8900001_z_law1" stiffness="-100" springlength="-1000000 0.01">
-      <joint joint="Hip_R_8900001_z" coef="1" />
-    </fixed>
-    <fixed name="Hip_R_8900001_z_law2" stiffness="-100" springlength="-0.01 1000000">
-      <joint joint="Hip_R_8900001_z" coef="1" />
-    </fixed>
-    <fixed name="Knee_R_8900002_law0" stiffness="100" springlength="0 0">
-      <joint joint="Knee_R_8900002" coef="1" />
-    </fixed>
-    <fixed name="Knee_R_8900002_law1" stiffness="-100" springlength="-1000000 0.01">
-      <joint joint="Knee_R_8900002" coef="1" />
-    </fixed>
-    <fixed name="Knee_R_8900002_law2" stiffness="-100" springlength="-0.01 1000000">
-      <joint joint="Knee_R_8900002" coef="1" />
-    </fixed>
-    <fixed name="P_J_L5-S1_4800001_tr_law0" stiffness="486194.219" springlength="0 0">
-      <joint joint="P_J_L5-S1_4800001_tr" coef="1" />
-    </fixed>
-    <fixed name="P_J_L5-S1_4800001_tr_law1" stiffness="-294869.148" springlength="-1000000 0.000197733306">
-      <joint joint="P_J_L5-S1_4800001_tr" coef="1" />
-    </fixed>
-    <fixed name="P_J_L5-S1_4800001_tr_law2" stiffness="131268.491" springlength="-1000000 0.000395466613">
-      <joint joint="P_J_L5-S1_4800001_tr" coef="1" />
-    </fixed>
-    <fixed name="P_J_L5-S1_4800001_tr_law3" stiffness="813563.762" springlength="0 1000000">
-      <joint joint="P_J_L5-S1_4800001_tr" coef="1" />
-    </fixed>
-    <fixed name="P_J_L5-S1_4800001_tr_law4" stiffness="189490.215" springlength="-0.000258646685 1000000">
-      <joint joint="P_J_L5-S1_4800001_tr" coef="1" />
-    </fixed>
-    <fixed name="P_J_L5-S1_4800001_tr_law5" stiffness="594341.241" springlength="-0.00051729337 1000000">
-      <joint joint="P_J_L5-S1_4800001_tr" coef="1" />
-    </fixed>
-    <fixed name="P_J_L5-S1_4800001_tr_law6" stiffness="381488.452" springlength="-0.000775940055 1000000">
-      <joint joint="P_J_L5-S1_4800001_tr" coef="1" />
-    </fixed>
-    <fixed name="P_J_L5-S1_4800001_tr_law7" stiffness="-449728.433" springlength="-0.00103458674 1000000">
-      <joint joint="P_J_L5-S1_4800001_tr" coef="1" />
-    </fixed>
-    <fixed name="P_J_L5-S1_4800001_ts_law0" stiffness="95187.8886" springlength="0 0">
-      <joint joint="P_J_L5-S1_4800001_ts" coef="1" />
-    </fixed>
-    <fixed name="P_J_L5-S1_4800001_ts_law1" stiffness="32330.904" springlength="-1000000 0.00151514994">
-      <joint joint="P_J_L5-S1_4800001_ts" coef="1" />
-    </fixed>
-    <fixed name="P_J_L5-S1_4800001_ts_law2" stiffness="-29953.5063" springlength="-1000000 0.00454544982">
-      <joint joint="P_J_L5-S1_4800001_ts" coef="1" />
-    </fixed>
-    <fixed name="P_J_L5-S1_4800001_ts_law3" stiffness="-337.030934" springlength="-1000000 0.00606059976">
-      <joint joint="P_J_L5-S1_4800001_ts" coef="1" />
-    </fixed>
-    <fixed name="P_J_L5-S1_4800001_ts_law4" stiffness="54075.0366" springlength="0 1000000">
-      <joint joint="P_J_L5-S1_4800001_ts" coef="1" />
-    </fixed>
-    <fixed name="P_J_L5-S1_4800001_ts_law5" stiffness="80536.4754" springlength="-0.00124029454 1000000">
-      <joint joint="P_J_L5-S1_4800001_ts" coef="1" />
-    </fixed>
-    <fixed name="P_J_L5-S1_4800001_ts_law6" stiffness="99003.7422" springlength="-0.00248058909 1000000">
-      <joint joint="P_J_L5-S1_4800001_ts" coef="1" />
-    </fixed>
-    <fixed name="P_J_L5-S1_4800001_ts_law7" stiffness="-27628.7687" springlength="-0.00496117817 1000000">
-      <joint joint="P_J_L5-S1_4800001_ts" coef="1" />
-    </fixed>
-    <fixed name="P_J_L5-S1_4800001_tt_law0" stiffness="50466.9505" springlength="0 0">
-      <joint joint="P_J_L5-S1_4800001_tt" coef="1" />
-    </fixed>
-    <fixed name="P_J_L5-S1_4800001_tt_law1" stiffness="5208.21961" springlength="-1000000 0.00103004822">
-      <joint joint="P_J_L5-S1_4800001_tt" coef="1" />
-    </fixed>
-    <fixed name="P_J_L5-S1_4800001_tt_law2" stiffness="15829.0067" springlength="-1000000 0.00154507232">
-      <joint joint="P_J_L5-S1_4800001_tt" coef="1" />
-    </fixed>
-    <fixed name="P_J_L5-S1_4800001_tt_law3" stiffness="-9376.80991" springlength="-1000000 0.00206009643">
-      <joint joint="P_J_L5-S1_4800001_tt" coef="1" />
-    </fixed>
-    <fixed name="P_J_L5-S1_4800001_tt_law4" stiffness="5208.21961" springlength="-0.00103004822 1000000">
-      <joint joint="P_J_L5-S1_4800001_tt" coef="1" />
-    </fixed>
-    <fixed name="P_J_L5-S1_4800001_tt_law5" stiffness="15829.0067" springlength="-0.00154507232 1000000">
-      <joint joint="P_J_L5-S1_4800001_tt" coef="1" />
-    </fixed>
-    <fixed name="P_J_L5-S1_4800001_tt_law6" stiffness="-9376.80991" springlength="-0.00206009643 1000000">
-      <joint joint="P_J_L5-S1_4800001_tt" coef="1" />
-    </fixed>
-    <fixed name="P_J_L5-S1_4800001_rr_law0" stiffness="133.868644" springlength="0 0">
-      <joint joint="P_J_L5-S1_4800001_rr" coef="1" />
-    </fixed>
-    <fixed name="P_J_L5-S1_4800001_rr_law1" stiffness="417.052314" springlength="-1000000 0.018675023">
-      <joint joint="P_J_L5-S1_4800001_rr" coef="1" />
-    </fixed>
-    <fixed name="P_J_L5-S1_4800001_rr_law2" stiffness="1495.35688" springlength="-1000000 0.023212879">
-      <joint joint="P_J_L5-S1_4800001_rr" coef="1" />
-    </fixed>
-    <fixed name="P_J_L5-S1_4800001_rr_law3" stiffness="417.052314" springlength="-0.018675023 1000000">
-      <joint joint="P_J_L5-S1_4800001_rr" coef="1" />
-    </fixed>
-    <fixed name="P_J_L5-S1_4800001_rr_law4" stiffness="3541.63471" springlength="-0.023212879 1000000">
-      <joint joint="P_J_L5-S1_4800001_rr" coef="1" />
-    </fixed>
-    <fixed name="P_J_L5-S1_4800001_rs_law0" stiffness="35.8098622" springlength="0 0">
-      <joint joint="P_J_L5-S1_4800001_rs" coef="1" />
-    </fixed>
-    <fixed name="P_J_L5-S1_4800001_rs_law1" stiffness="195.221507" springlength="-1000000 0.0698131701">
-      <joint joint="P_J_L5-S1_4800001_rs" coef="1" />
-    </fixed>
-    <fixed name="P_J_L5-S1_4800001_rs_law2" stiffness="319.889587" springlength="-1000000 0.0914552528">
-      <joint joint="P_J_L5-S1_4800001_rs" coef="1" />
-    </fixed>
-    <fixed name="P_J_L5-S1_4800001_rs_law3" stiffness="195.221507" springlength="-0.0698131701 1000000">
-      <joint joint="P_J_L5-S1_4800001_rs" coef="1" />
-    </fixed>
-    <fixed name="P_J_L5-S1_4800001_rs_law4" stiffness="319.889587" springlength="-0.0914552528 1000000">
-      <joint joint="P_J_L5-S1_4800001_rs" coef="1" />
-    </fixed>
-    <fixed name="P_J_L5-S1_4800001_rt_law0" stiffness="18.8225294" springlength="0 0">
-      <joint joint="P_J_L5-S1_4800001_rt" coef="1" />
-    </fixed>
-    <fixed name="P_J_L5-S1_4800001_rt_law1" stiffness="109.069836" springlength="-1000000 0.132819556">
-      <joint joint="P_J_L5-S1_4800001_rt" coef="1" />
-    </fixed>
-    <fixed name="P_J_L5-S1_4800001_rt_law2" stiffness="123.404914" springlength="-1000000 0.152367244">
-      <joint joint="P_J_L5-S1_4800001_rt" coef="1" />
-    </fixed>
-    <fixed name="P_J_L5-S1_4800001_rt_law3" stiffness="-46.6694961" springlength="-1000000 0.16231562">
-      <joint joint="P_J_L5-S1_4800001_rt" coef="1" />
-    </fixed>
-    <fixed name="P_J_L5-S1_4800001_rt_law4" stiffness="5.33252099" springlength="0 1000000">
-      <joint joint="P_J_L5-S1_4800001_rt" coef="1" />
-    </fixed>
-    <fixed name="P_J_L5-S1_4800001_rt_law5" stiffness="138.61705" springlength="-0.103498025 1000000">
-      <joint joint="P_J_L5-S1_4800001_rt" coef="1" />
-    </fixed>
-    <fixed name="P_J_L5-S1_4800001_rt_law6" stiffness="162.772102" springlength="-0.118856922 1000000">
-      <joint joint="P_J_L5-S1_4800001_rt" coef="1" />
-    </fixed>
-    <fixed name="P_J_L5-S1_4800001_rt_law7" stiffness="-65.1088411" springlength="-0.126536371 1000000">
-      <joint joint="P_J_L5-S1_4800001_rt" coef="1" />
-    </fixed>
-    <fixed name="T_J_L4-L5_3800001_tr_law0" stiffness="486194.219" springlength="0 0">
-      <joint joint="T_J_L4-L5_3800001_tr" coef="1" />
-    </fixed>
-    <fixed name="T_J_L4-L5_3800001_tr_law1" stiffness="-294869.148" springlength="-1000000 0.000197733306">
-      <joint joint="T_J_L4-L5_3800001_tr" coef="1" />
-    </fixed>
-    <fixed name="T_J_L4-L5_3800001_tr_law2" stiffness="131268.491" springlength="-1000000 0.000395466613">
-      <joint joint="T_J_L4-L5_3800001_tr" coef="1" />
-    </fixed>
-    <fixed name="T_J_L4-L5_3800001_tr_law3" stiffness="813563.762" springlength="0 1000000">
-      <joint joint="T_J_L4-L5_3800001_tr" coef="1" />
-    </fixed>
-    <fixed name="T_J_L4-L5_3800001_tr_law4" stiffness="189490.215" springlength="-0.000258646685 1000000">
-      <joint joint="T_J_L4-L5_3800001_tr" coef="1" />
-    </fixed>
-    <fixed name="T_J_L4-L5_3800001_tr_law5" stiffness="594341.241" springlength="-0.00051729337 1000000">
-      <joint joint="T_J_L4-L5_3800001_tr" coef="1" />
-    </fixed>
-    <fixed name="T_J_L4-L5_3800001_tr_law6" stiffness="381488.452" springlength="-0.000775940055 1000000">
-      <joint joint="T_J_L4-L5_3800001_tr" coef="1" />
-    </fixed>
-    <fixed name="T_J_L4-L5_3800001_tr_law7" stiffness="-449728.433" springlength="-0.00103458674 1000000">
-      <joint joint="T_J_L4-L5_3800001_tr" coef="1" />
-    </fixed>
-    <fixed name="T_J_L4-L5_3800001_ts_law0" stiffness="95187.8886" springlength="0 0">
-      <joint joint="T_J_L4-L5_3800001_ts" coef="1" />
-    </fixed>
-    <fixed name="T_J_L4-L5_3800001_ts_law1" stiffness="32330.904" springlength="-1000000 0.00151514994">
-      <joint joint="T_J_L4-L5_3800001_ts" coef="1" />
-    </fixed>
-    <fixed name="T_J_L4-L5_3800001_ts_law2" stiffness="-29953.5063" springlength="-1000000 0.00454544982">
-      <joint joint="T_J_L4-L5_3800001_ts" coef="1" />
-    </fixed>
-    <fixed name="T_J_L4-L5_3800001_ts_law3" stiffness="-337.030934" springlength="-1000000 0.00606059976">
-      <joint joint="T_J_L4-L5_3800001_ts" coef="1" />
-    </fixed>
-    <fixed name="T_J_L4-L5_3800001_ts_law4" stiffness="54075.0366" springlength="0 1000000">
-      <joint joint="T_J_L4-L5_3800001_ts" coef="1" />
-    </fixed>
-    <fixed name="T_J_L4-L5_3800001_ts_law5" stiffness="80536.4754" springlength="-0.00124029454 1000000">
-      <joint joint="T_J_L4-L5_3800001_ts" coef="1" />
-    </fixed>
-    <fixed name="T_J_L4-L5_3800001_ts_law6" stiffness="99003.7422" springlength="-0.00248058909 1000000">
-      <joint joint="T_J_L4-L5_3800001_ts" coef="1" />
-    </fixed>
-    <fixed name="T_J_L4-L5_3800001_ts_law7" stiffness="-27628.7687" springlength="-0.00496117817 1000000">
-      <joint joint="T_J_L4-L5_3800001_ts" coef="1" />
-    </fixed>
-    <fixed name="T_J_L4-L5_3800001_tt_law0" stiffness="50466.9505" springlength="0 0">
-      <joint joint="T_J_L4-L5_3800001_tt" coef="1" />
-    </fixed>
-    <fixed name="T_J_L4-L5_3800001_tt_law1" stiffness="5208.21961" springlength="-1000000 0.00103004822">
-      <joint joint="T_J_L4-L5_3800001_tt" coef="1" />
-    </fixed>
-    <fixed name="T_J_L4-L5_3800001_tt_law2" stiffness="15829.0067" springlength="-1000000 0.00154507232">
-      <joint joint="T_J_L4-L5_3800001_tt" coef="1" />
-    </fixed>
-    <fixed name="T_J_L4-L5_3800001_tt_law3" stiffness="-9376.80991" springlength="-1000000 0.00206009643">
-      <joint joint="T_J_L4-L5_3800001_tt" coef="1" />
-    </fixed>
-    <fixed name="T_J_L4-L5_3800001_tt_law4" stiffness="5208.21961" springlength="-0.00103004822 1000000">
-      <joint joint="T_J_L4-L5_3800001_tt" coef="1" />
-    </fixed>
-    <fixed name="T_J_L4-L5_3800001_tt_law5" stiffness="15829.0067" springlength="-0.00154507232 1000000">
-      <joint joint="T_J_L4-L5_3800001_tt" coef="1" />
-    </fixed>
-    <fixed name="T_J_L4-L5_3800001_tt_law6" stiffness="-9376.80991" springlength="-0.00206009643 1000000">
-      <joint joint="T_J_L4-L5_3800001_tt" coef="1" />
-    </fixed>
-    <fixed name="T_J_L4-L5_3800001_rr_law0" stiffness="115.515685" springlength="0 0">
-      <joint joint="T_J_L4-L5_3800001_rr" coef="1" />
-    </fixed>
-    <fixed name="T_J_L4-L5_3800001_rr_law1" stiffness="233.848824" springlength="-1000000 0.0216420827">
-      <joint joint="T_J_L4-L5_3800001_rr" coef="1" />
-    </fixed>
-    <fixed name="T_J_L4-L5_3800001_rr_law2" stiffness="48.5228487" springlength="-1000000 0.0287979327">
-      <joint joint="T_J_L4-L5_3800001_rr" coef="1" />
-    </fixed>
-    <fixed name="T_J_L4-L5_3800001_rr_law3" stiffness="356.00448" springlength="-1000000 0.035081118">
-      <joint joint="T_J_L4-L5_3800001_rr" coef="1" />
-    </fixed>
-    <fixed name="T_J_L4-L5_3800001_rr_law4" stiffness="233.848824" springlength="-0.0216420827 1000000">
-      <joint joint="T_J_L4-L5_3800001_rr" coef="1" />
-    </fixed>
-    <fixed name="T_J_L4-L5_3800001_rr_law5" stiffness="48.5228487" springlength="-0.0287979327 1000000">
-      <joint joint="T_J_L4-L5_3800001_rr" coef="1" />
-    </fixed>
-    <fixed name="T_J_L4-L5_3800001_rr_law6" stiffness="356.00448" springlength="-0.035081118 1000000">
-      <joint joint="T_J_L4-L5_3800001_rr" coef="1" />
-    </fixed>
-    <fixed name="T_J_L4-L5_3800001_rs_law0" stiffness="35.8098622" springlength="0 0">
-      <joint joint="T_J_L4-L5_3800001_rs" coef="1" />
-    </fixed>
-    <fixed name="T_J_L4-L5_3800001_rs_law1" stiffness="163.133817" springlength="-1000000 0.0698131701">
-      <joint joint="T_J_L4-L5_3800001_rs" coef="1" />
-    </fixed>
-    <fixed name="T_J_L4-L5_3800001_rs_law2" stiffness="198.943679" springlength="-1000000 0.0823795407">
-      <joint joint="T_J_L4-L5_3800001_rs" coef="1" />
-    </fixed>
-    <fixed name="T_J_L4-L5_3800001_rs_law3" stiffness="-166.855988" springlength="-1000000 0.088662726">
-      <joint joint="T_J_L4-L5_3800001_rs" coef="1" />
-    </fixed>
-    <fixed name="T_J_L4-L5_3800001_rs_law4" stiffness="163.133817" springlength="-0.0698131701 1000000">
-      <joint joint="T_J_L4-L5_3800001_rs" coef="1" />
-    </fixed>
-    <fixed name="T_J_L4-L5_3800001_rs_law5" stiffness="198.943679" springlength="-0.0823795407 1000000">
-      <joint joint="T_J_L4-L5_3800001_rs" coef="1" />
-    </fixed>
-    <fixed name="T_J_L4-L5_3800001_rs_law6" stiffness="-166.855988" springlength="-0.088662726 1000000">
-      <joint joint="T_J_L4-L5_3800001_rs" coef="1" />
-    </fixed>
-    <fixed name="T_J_L4-L5_3800001_rt_law0" stiffness="20.8499925" springlength="0 0">
-      <joint joint="T_J_L4-L5_3800001_rt" coef="1" />
-    </fixed>
-    <fixed name="T_J_L4-L5_3800001_rt_law1" stiffness="111.779127" springlength="-1000000 0.11990412">
-      <joint joint="T_J_L4-L5_3800001_rt" coef="1" />
-    </fixed>
-    <fixed name="T_J_L4-L5_3800001_rt_law2" stiffness="69.1165829" springlength="-1000000 0.138753676">
-      <joint joint="T_J_L4-L5_3800001_rt" coef="1" />
-    </fixed>
-    <fixed name="T_J_L4-L5_3800001_rt_law3" stiffness="395.085335" springlength="-1000000 0.151145513">
-      <joint joint="T_J_L4-L5_3800001_rt" coef="1" />
-    </fixed>
-    <fixed name="T_J_L4-L5_3800001_rt_law4" stiffness="11.1230987" springlength="0 1000000">
-      <joint joint="T_J_L4-L5_3800001_rt" coef="1" />
-    </fixed>
-    <fixed name="T_J_L4-L5_3800001_rt_law5" stiffness="172.654693" springlength="-0.0781907505 1000000">
-      <joint joint="T_J_L4-L5_3800001_rt" coef="1" />
-    </fixed>
-    <fixed name="T_J_L4-L5_3800001_rt_law6" stiffness="106.762322" springlength="-0.0904080552 1000000">
-      <joint joint="T_J_L4-L5_3800001_rt" coef="1" />
-    </fixed>
-    <fixed name="T_J_L4-L5_3800001_rt_law7" stiffness="583.856453" springlength="-0.0984365698 1000000">
-      <joint joint="T_J_L4-L5_3800001_rt" coef="1" />
-    </fixed>
-    <fixed name="T_J_L3-L4_3800002_tr_law0" stiffness="486194.219" springlength="0 0">
-      <joint joint="T_J_L3-L4_3800002_tr" coef="1" />
-    </fixed>
-    <fixed name="T_J_L3-L4_3800002_tr_law1" stiffness="-294869.148" springlength="-1000000 0.000197733306">
-      <joint joint="T_J_L3-L4_3800002_tr" coef="1" />
-    </fixed>
-    <fixed name="T_J_L3-L4_3800002_tr_law2" stiffness="131268.491" springlength="-1000000 0.000395466613">
-      <joint joint="T_J_L3-L4_3800002_tr" coef="1" />
-    </fixed>
-    <fixed name="T_J_L3-L4_3800002_tr_law3" stiffness="813563.762" springlength="0 1000000">
-      <joint joint="T_J_L3-L4_3800002_tr" coef="1" />
-    </fixed>
-    <fixed name="T_J_L3-L4_3800002_tr_law4" stiffness="189490.215" springlength="-0.000258646685 1000000">
-      <joint joint="T_J_L3-L4_3800002_tr" coef="1" />
-    </fixed>
-    <fixed name="T_J_L3-L4_3800002_tr_law5" stiffness="594341.241" springlength="-0.00051729337 1000000">
-      <joint joint="T_J_L3-L4_3800002_tr" coef="1" />
-    </fixed>
-    <fixed name="T_J_L3-L4_3800002_tr_law6" stiffness="381488.452" springlength="-0.000775940055 1000000">
-      <joint joint="T_J_L3-L4_3800002_tr" coef="1" />
-    </fixed>
-    <fixed name="T_J_L3-L4_3800002_tr_law7" stiffness="-449728.433" springlength="-0.00103458674 1000000">
-      <joint joint="T_J_L3-L4_3800002_tr" coef="1" />
-    </fixed>
-    <fixed name="T_J_L3-L4_3800002_ts_law0" stiffness="95187.8886" springlength="0 0">
-      <joint joint="T_J_L3-L4_3800002_ts" coef="1" />
-    </fixed>
-    <fixed name="T_J_L3-L4_3800002_ts_law1" stiffness="32330.904" springlength="-1000000 0.00151514994">
-      <joint joint="T_J_L3-L4_3800002_ts" coef="1" />
-    </fixed>
-    <fixed name="T_J_L3-L4_3800002_ts_law2" stiffness="-29953.5063" springlength="-1000000 0.00454544982">
-      <joint joint="T_J_L3-L4_3800002_ts" coef="1" />
-    </fixed>
-    <fixed name="T_J_L3-L4_3800002_ts_law3" stiffness="-337.030934" springlength="-1000000 0.00606059976">
-      <joint joint="T_J_L3-L4_3800002_ts" coef="1" />
-    </fixed>
-    <fixed name="T_J_L3-L4_3800002_ts_law4" stiffness="54075.0366" springlength="0 1000000">
-      <joint joint="T_J_L3-L4_3800002_ts" coef="1" />
-    </fixed>
-    <fixed name="T_J_L3-L4_3800002_ts_law5" stiffness="80536.4754" springlength="-0.00124029454 1000000">
-      <joint joint="T_J_L3-L4_3800002_ts" coef="1" />
-    </fixed>
-    <fixed name="T_J_L3-L4_3800002_ts_law6" stiffness="99003.7422" springlength="-0.00248058909 1000000">
-      <joint joint="T_J_L3-L4_3800002_ts" coef="1" />
-    </fixed>
-    <fixed name="T_J_L3-L4_3800002_ts_law7" stiffness="-27628.7687" springlength="-0.00496117817 1000000">
-      <joint joint="T_J_L3-L4_3800002_ts" coef="1" />
-    </fixed>
-    <fixed name="T_J_L3-L4_3800002_tt_law0" stiffness="50466.9505" springlength="0 0">
-      <joint joint="T_J_L3-L4_3800002_tt" coef="1" />
-    </fixed>
-    <fixed name="T_J_L3-L4_3800002_tt_law1" stiffness="5208.21961" springlength="-1000000 0.00103004822">
-      <joint joint="T_J_L3-L4_3800002_tt" coef="1" />
-    </fixed>
-    <fixed name="T_J_L3-L4_3800002_tt_law2" stiffness="15829.0067" springlength="-1000000 0.00154507232">
-      <joint joint="T_J_L3-L4_3800002_tt" coef="1" />
-    </fixed>
-    <fixed name="T_J_L3-L4_3800002_tt_law3" stiffness="-9376.80991" springlength="-1000000 0.00206009643">
-      <joint joint="T_J_L3-L4_3800002_tt" coef="1" />
-    </fixed>
-    <fixed name="T_J_L3-L4_3800002_tt_law4" stiffness="5208.21961" springlength="-0.00103004822 1000000">
-      <joint joint="T_J_L3-L4_3800002_tt" coef="1" />
-    </fixed>
-    <fixed name="T_J_L3-L4_3800002_tt_law5" stiffness="15829.0067" springlength="-0.00154507232 1000000">
-      <joint joint="T_J_L3-L4_3800002_tt" coef="1" />
-    </fixed>
-    <fixed name="T_J_L3-L4_3800002_tt_law6" stiffness="-9376.80991" springlength="-0.00206009643 1000000">
-      <joint joint="T_J_L3-L4_3800002_tt" coef="1" />
-    </fixed>
-    <fixed name="T_J_L3-L4_3800002_rr_law0" stiffness="81.8511136" springlength="0 0">
-      <joint joint="T_J_L3-L4_3800002_rr" coef="1" />
-    </fixed>
-    <fixed name="T_J_L3-L4_3800002_rr_law1" stiffness="514.979924" springlength="-1000000 0.0305432619">
-      <joint joint="T_J_L3-L4_3800002_rr" coef="1" />
-    </fixed>
-    <fixed name="T_J_L3-L4_3800002_rr_law2" stiffness="-198.94368" springlength="-1000000 0.0347320521">
-      <joint joint="T_J_L3-L4_3800002_rr" coef="1" />
-    </fixed>
-    <fixed name="T_J_L3-L4_3800002_rr_law3" stiffness="175.070438" springlength="-1000000 0.0410152374">
-      <joint joint="T_J_L3-L4_3800002_rr" coef="1" />
-    </fixed>
-    <fixed name="T_J_L3-L4_3800002_rr_law4" stiffness="514.979924" springlength="-0.0305432619 1000000">
-      <joint joint="T_J_L3-L4_3800002_rr" coef="1" />
-    </fixed>
-    <fixed name="T_J_L3-L4_3800002_rr_law5" stiffness="-198.94368" springlength="-0.0347320521 1000000">
-      <joint joint="T_J_L3-L4_3800002_rr" coef="1" />
-    </fixed>
-    <fixed name="T_J_L3-L4_3800002_rr_law6" stiffness="175.070438" springlength="-0.0410152374 1000000">
-      <joint joint="T_J_L3-L4_3800002_rr" coef="1" />
-    </fixed>
-    <fixed name="T_J_L3-L4_3800002_rs_law0" stiffness="36.9173837" springlength="0 0">
-      <joint joint="T_J_L3-L4_3800002_rs" coef="1" />
-    </fixed>
-    <fixed name="T_J_L3-L4_3800002_rs_law1" stiffness="118.777669" springlength="-1000000 0.067718775">
-      <joint joint="T_J_L3-L4_3800002_rs" coef="1" />
-    </fixed>
-    <fixed name="T_J_L3-L4_3800002_rs_law2" stiffness="155.695053" springlength="-1000000 0.0837758041">
-      <joint joint="T_J_L3-L4_3800002_rs" coef="1" />
-    </fixed>
-    <fixed name="T_J_L3-L4_3800002_rs_law3" stiffness="-19.0647012" springlength="-1000000 0.0918043186">
-      <joint joint="T_J_L3-L4_3800002_rs" coef="1" />
-    </fixed>
-    <fixed name="T_J_L3-L4_3800002_rs_law4" stiffness="118.777669" springlength="-0.067718775 1000000">
-      <joint joint="T_J_L3-L4_3800002_rs" coef="1" />
-    </fixed>
-    <fixed name="T_J_L3-L4_3800002_rs_law5" stiffness="155.695053" springlength="-0.0837758041 1000000">
-      <joint joint="T_J_L3-L4_3800002_rs" coef="1" />
-    </fixed>
-    <fixed name="T_J_L3-L4_3800002_rs_law6" stiffness="-19.0647012" springlength="-0.0918043186 1000000">
-      <joint joint="T_J_L3-L4_3800002_rs" coef="1" />
-    </fixed>
-    <fixed name="T_J_L3-L4_3800002_rt_law0" stiffness="28.7053004" springlength="0 0">
-      <joint joint="T_J_L3-L4_3800002_rt" coef="1" />
-    </fixed>
-    <fixed name="T_J_L3-L4_3800002_rt_law1" stiffness="185.084922" springlength="-1000000 0.0870919297">
-      <joint joint="T_J_L3-L4_3800002_rt" coef="1" />
-    </fixed>
-    <fixed name="T_J_L3-L4_3800002_rt_law2" stiffness="-78.6586664" springlength="-1000000 0.0987856357">
-      <joint joint="T_J_L3-L4_3800002_rt" coef="1" />
-    </fixed>
-    <fixed name="T_J_L3-L4_3800002_rt_law3" stiffness="48.5087628" springlength="-1000000 0.117286126">
-      <joint joint="T_J_L3-L4_3800002_rt" coef="1" />
-    </fixed>
-    <fixed name="T_J_L3-L4_3800002_rt_law4" stiffness="29.5221178" springlength="0 1000000">
-      <joint joint="T_J_L3-L4_3800002_rt" coef="1" />
-    </fixed>
-    <fixed name="T_J_L3-L4_3800002_rt_law5" stiffness="375.831518" springlength="-0.0429350996 1000000">
-      <joint joint="T_J_L3-L4_3800002_rt" coef="1" />
-    </fixed>
-    <fixed name="T_J_L3-L4_3800002_rt_law6" stiffness="-163.795825" springlength="-0.0486946861 1000000">
-      <joint joint="T_J_L3-L4_3800002_rt" coef="1" />
-    </fixed>
-    <fixed name="T_J_L3-L4_3800002_rt_law7" stiffness="106.682807" springlength="-0.0579449312 1000000">
-      <joint joint="T_J_L3-L4_3800002_rt" coef="1" />
-    </fixed>
-    <fixed name="T_J_L2-L3_3800003_tr_law0" stiffness="486194.219" springlength="0 0">
-      <joint joint="T_J_L2-L3_3800003_tr" coef="1" />
-    </fixed>
-    <fixed name="T_J_L2-L3_3800003_tr_law1" stiffness="-294869.148" springlength="-1000000 0.000197733306">
-      <joint joint="T_J_L2-L3_3800003_tr" coef="1" />
-    </fixed>
-    <fixed name="T_J_L2-L3_3800003_tr_law2" stiffness="131268.491" springlength="-1000000 0.000395466613">
-      <joint joint="T_J_L2-L3_3800003_tr" coef="1" />
-    </fixed>
-    <fixed name="T_J_L2-L3_3800003_tr_law3" stiffness="813563.762" springlength="0 1000000">
-      <joint joint="T_J_L2-L3_3800003_tr" coef="1" />
-    </fixed>
-    <fixed name="T_J_L2-L3_3800003_tr_law4" stiffness="189490.215" springlength="-0.000258646685 1000000">
-      <joint joint="T_J_L2-L3_3800003_tr" coef="1" />
-    </fixed>
-    <fixed name="T_J_L2-L3_3800003_tr_law5" stiffness="594341.241" springlength="-0.00051729337 1000000">
-      <joint joint="T_J_L2-L3_3800003_tr" coef="1" />
-    </fixed>
-    <fixed name="T_J_L2-L3_3800003_tr_law6" stiffness="381488.452" springlength="-0.000775940055 1000000">
-      <joint joint="T_J_L2-L3_3800003_tr" coef="1" />
-    </fixed>
-    <fixed name="T_J_L2-L3_3800003_tr_law7" stiffness="-449728.433" springlength="-0.00103458674 1000000">
-      <joint joint="T_J_L2-L3_3800003_tr" coef="1" />
-    </fixed>
-    <fixed name="T_J_L2-L3_3800003_ts_law0" stiffness="95187.8886" springlength="0 0">
-      <joint joint="T_J_L2-L3_3800003_ts" coef="1" />
-    </fixed>
-    <fixed name="T_J_L2-L3_3800003_ts_law1" stiffness="32330.904" springlength="-1000000 0.00151514994">
-      <joint joint="T_J_L2-L3_3800003_ts" coef="1" />
-    </fixed>
-    <fixed name="T_J_L2-L3_3800003_ts_law2" stiffness="-29953.5063" springlength="-1000000 0.00454544982">
-      <joint joint="T_J_L2-L3_3800003_ts" coef="1" />
-    </fixed>
-    <fixed name="T_J_L2-L3_3800003_ts_law3" stiffness="-337.030934" springlength="-1000000 0.00606059976">
-      <joint joint="T_J_L2-L3_3800003_ts" coef="1" />
-    </fixed>
-    <fixed name="T_J_L2-L3_3800003_ts_law4" stiffness="54075.0366" springlength="0 1000000">
-      <joint joint="T_J_L2-L3_3800003_ts" coef="1" />
-    </fixed>
-    <fixed name="T_J_L2-L3_3800003_ts_law5" stiffness="80536.4754" springlength="-0.00124029454 1000000">
-      <joint joint="T_J_L2-L3_3800003_ts" coef="1" />
-    </fixed>
-    <fixed name="T_J_L2-L3_3800003_ts_law6" stiffness="99003.7422" springlength="-0.00248058909 1000000">
-      <joint joint="T_J_L2-L3_3800003_ts" coef="1" />
-    </fixed>
-    <fixed name="T_J_L2-L3_3800003_ts_law7" stiffness="-27628.7687" springlength="-0.00496117817 1000000">
-      <joint joint="T_J_L2-L3_3800003_ts" coef="1" />
-    </fixed>
-    <fixed name="T_J_L2-L3_3800003_tt_law0" stiffness="50466.9505" springlength="0 0">
-      <joint joint="T_J_L2-L3_3800003_tt" coef="1" />
-    </fixed>
-    <fixed name="T_J_L2-L3_3800003_tt_law1" stiffness="5208.21961" springlength="-1000000 0.00103004822">
-      <joint joint="T_J_L2-L3_3800003_tt" coef="1" />
-    </fixed>
-    <fixed name="T_J_L2-L3_3800003_tt_law2" stiffness="15829.0067" springlength="-1000000 0.00154507232">
-      <joint joint="T_J_L2-L3_3800003_tt" coef="1" />
-    </fixed>
-    <fixed name="T_J_L2-L3_3800003_tt_law3" stiffness="-9376.80991" springlength="-1000000 0.00206009643">
-      <joint joint="T_J_L2-L3_3800003_tt" coef="1" />
-    </fixed>
-    <fixed name="T_J_L2-L3_3800003_tt_law4" stiffness="5208.21961" springlength="-0.00103004822 1000000">
-      <joint joint="T_J_L2-L3_3800003_tt" coef="1" />
-    </fixed>
-    <fixed name="T_J_L2-L3_3800003_tt_law5" stiffness="15829.0067" springlength="-0.00154507232 1000000">
-      <joint joint="T_J_L2-L3_3800003_tt" coef="1" />
-    </fixed>
-    <fixed name="T_J_L2-L3_3800003_tt_law6" stiffness="-9376.80991" springlength="-0.00206009643 1000000">
-      <joint joint="T_J_L2-L3_3800003_tt" coef="1" />
-    </fixed>
-    <fixed name="T_J_L2-L3_3800003_rr_law0" stiffness="77.8475265" springlength="0 0">
-      <joint joint="T_J_L2-L3_3800003_rr" coef="1" />
-    </fixed>
-    <fixed name="T_J_L2-L3_3800003_rr_law1" stiffness="416.081607" springlength="-1000000 0.0321140582">
-      <joint joint="T_J_L2-L3_3800003_rr" coef="1" />
-    </fixed>
-    <fixed name="T_J_L2-L3_3800003_rr_law2" stiffness="56.9918237" springlength="-1000000 0.0371755131">
-      <joint joint="T_J_L2-L3_3800003_rr" coef="1" />
-    </fixed>
-    <fixed name="T_J_L2-L3_3800003_rr_law3" stiffness="131.171656" springlength="-1000000 0.0417133691">
-      <joint joint="T_J_L2-L3_3800003_rr" coef="1" />
-    </fixed>
-    <fixed name="T_J_L2-L3_3800003_rr_law4" stiffness="416.081607" springlength="-0.0321140582 1000000">
-      <joint joint="T_J_L2-L3_3800003_rr" coef="1" />
-    </fixed>
-    <fixed name="T_J_L2-L3_3800003_rr_law5" stiffness="56.9918237" springlength="-0.0371755131 1000000">
-      <joint joint="T_J_L2-L3_3800003_rr" coef="1" />
-    </fixed>
-    <fixed name="T_J_L2-L3_3800003_rr_law6" stiffness="131.171656" springlength="-0.0417133691 1000000">
-      <joint joint="T_J_L2-L3_3800003_rr" coef="1" />
-    </fixed>
-    <fixed name="T_J_L2-L3_3800003_rs_law0" stiffness="28.7053004" springlength="0 0">
-      <joint joint="T_J_L2-L3_3800003_rs" coef="1" />
-    </fixed>
-    <fixed name="T_J_L2-L3_3800003_rs_law1" stiffness="114.534148" springlength="-1000000 0.0870919297">
-      <joint joint="T_J_L2-L3_3800003_rs" coef="1" />
-    </fixed>
-    <fixed name="T_J_L2-L3_3800003_rs_law2" stiffness="112.545282" springlength="-1000000 0.104545222">
-      <joint joint="T_J_L2-L3_3800003_rs" coef="1" />
-    </fixed>
-    <fixed name="T_J_L2-L3_3800003_rs_law3" stiffness="62.5251573" springlength="-1000000 0.114319066">
-      <joint joint="T_J_L2-L3_3800003_rs" coef="1" />
-    </fixed>
-    <fixed name="T_J_L2-L3_3800003_rs_law4" stiffness="114.534148" springlength="-0.0870919297 1000000">
-      <joint joint="T_J_L2-L3_3800003_rs" coef="1" />
-    </fixed>
-    <fixed name="T_J_L2-L3_3800003_rs_law5" stiffness="112.545282" springlength="-0.104545222 1000000">
-      <joint joint="T_J_L2-L3_3800003_rs" coef="1" />
-    </fixed>
-    <fixed name="T_J_L2-L3_3800003_rs_law6" stiffness="62.5251573" springlength="-0.114319066 1000000">
-      <joint joint="T_J_L2-L3_3800003_rs" coef="1" />
-    </fixed>
-    <fixed name="T_J_L2-L3_3800003_rt_law0" stiffness="31.1390106" springlength="0 0">
-      <joint joint="T_J_L2-L3_3800003_rt" coef="1" />
-    </fixed>
-    <fixed name="T_J_L2-L3_3800003_rt_law1" stiffness="95.6215638" springlength="-1000000 0.0802851456">
-      <joint joint="T_J_L2-L3_3800003_rt" coef="1" />
-    </fixed>
-    <fixed name="T_J_L2-L3_3800003_rt_law2" stiffness="159.718322" springlength="-1000000 0.100007366">
-      <joint joint="T_J_L2-L3_3800003_rt" coef="1" />
-    </fixed>
-    <fixed name="T_J_L2-L3_3800003_rt_law3" stiffness="244.037579" springlength="-1000000 0.108734012">
-      <joint joint="T_J_L2-L3_3800003_rt" coef="1" />
-    </fixed>
-    <fixed name="T_J_L2-L3_3800003_rt_law4" stiffness="15.9792291" springlength="0 1000000">
-      <joint joint="T_J_L2-L3_3800003_rt" coef="1" />
-    </fixed>
-    <fixed name="T_J_L2-L3_3800003_rt_law5" stiffness="143.867692" springlength="-0.0530580093 1000000">
-      <joint joint="T_J_L2-L3_3800003_rt" coef="1" />
-    </fixed>
-    <fixed name="T_J_L2-L3_3800003_rt_law6" stiffness="243.073004" springlength="-0.0661479786 1000000">
-      <joint joint="T_J_L2-L3_3800003_rt" coef="1" />
-    </fixed>
-    <fixed name="T_J_L2-L3_3800003_rt_law7" stiffness="361.715778" springlength="-0.0719075652 1000000">
-      <joint joint="T_J_L2-L3_3800003_rt" coef="1" />
-    </fixed>
-    <fixed name="T_J_L1-L2_3800004_tr_law0" stiffness="486194.219" springlength="0 0">
-      <joint joint="T_J_L1-L2_3800004_tr" coef="1" />
-    </fixed>
-    <fixed name="T_J_L1-L2_3800004_tr_law1" stiffness="-294869.148" springlength="-1000000 0.000197733306">
-      <joint joint="T_J_L1-L2_3800004_tr" coef="1" />
-    </fixed>
-    <fixed name="T_J_L1-L2_3800004_tr_law2" stiffness="131268.491" springlength="-1000000 0.000395466613">
-      <joint joint="T_J_L1-L2_3800004_tr" coef="1" />
-    </fixed>
-    <fixed name="T_J_L1-L2_3800004_tr_law3" stiffness="813563.762" springlength="0 1000000">
-      <joint joint="T_J_L1-L2_3800004_tr" coef="1" />
-    </fixed>
-    <fixed name="T_J_L1-L2_3800004_tr_law4" stiffness="189490.215" springlength="-0.000258646685 1000000">
-      <joint joint="T_J_L1-L2_3800004_tr" coef="1" />
-    </fixed>
-    <fixed name="T_J_L1-L2_3800004_tr_law5" stiffness="594341.241" springlength="-0.00051729337 1000000">
-      <joint joint="T_J_L1-L2_3800004_tr" coef="1" />
-    </fixed>
-    <fixed name="T_J_L1-L2_3800004_tr_law6" stiffness="381488.452" springlength="-0.000775940055 1000000">
-      <joint joint="T_J_L1-L2_3800004_tr" coef="1" />
-    </fixed>
-    <fixed name="T_J_L1-L2_3800004_tr_law7" stiffness="-449728.433" springlength="-0.00103458674 1000000">
-      <joint joint="T_J_L1-L2_3800004_tr" coef="1" />
-    </fixed>
-    <fixed name="T_J_L1-L2_3800004_ts_law0" stiffness="95187.8886" springlength="0 0">
-      <joint joint="T_J_L1-L2_3800004_ts" coef="1" />
-    </fixed>
-    <fixed name="T_J_L1-L2_3800004_ts_law1" stiffness="32330.904" springlength="-1000000 0.00151514994">
-      <joint joint="T_J_L1-L2_3800004_ts" coef="1" />
-    </fixed>
-    <fixed name="T_J_L1-L2_3800004_ts_law2" stiffness="-29953.5063" springlength="-1000000 0.00454544982">
-      <joint joint="T_J_L1-L2_3800004_ts" coef="1" />
-    </fixed>
-    <fixed name="T_J_L1-L2_3800004_ts_law3" stiffness="-337.030934" springlength="-1000000 0.00606059976">
-      <joint joint="T_J_L1-L2_3800004_ts" coef="1" />
-    </fixed>
-    <fixed name="T_J_L1-L2_3800004_ts_law4" stiffness="54075.0366" springlength="0 1000000">
-      <joint joint="T_J_L1-L2_3800004_ts" coef="1" />
-    </fixed>
-    <fixed name="T_J_L1-L2_3800004_ts_law5" stiffness="80536.4754" springlength="-0.00124029454 1000000">
-      <joint joint="T_J_L1-L2_3800004_ts" coef="1" />
-    </fixed>
-    <fixed name="T_J_L1-L2_3800004_ts_law6" stiffness="99003.7422" springlength="-0.00248058909 1000000">
-      <joint joint="T_J_L1-L2_3800004_ts" coef="1" />
-    </fixed>
-    <fixed name="T_J_L1-L2_3800004_ts_law7" stiffness="-27628.7687" springlength="-0.00496117817 1000000">
-      <joint joint="T_J_L1-L2_3800004_ts" coef="1" />
-    </fixed>
-    <fixed name="T_J_L1-L2_3800004_tt_law0" stiffness="50466.9505" springlength="0 0">
-      <joint joint="T_J_L1-L2_3800004_tt" coef="1" />
-    </fixed>
-    <fixed name="T_J_L1-L2_3800004_tt_law1" stiffness="5208.21961" springlength="-1000000 0.00103004822">
-      <joint joint="T_J_L1-L2_3800004_tt" coef="1" />
-    </fixed>
-    <fixed name="T_J_L1-L2_3800004_tt_law2" stiffness="15829.0067" springlength="-1000000 0.00154507232">
-      <joint joint="T_J_L1-L2_3800004_tt" coef="1" />
-    </fixed>
-    <fixed name="T_J_L1-L2_3800004_tt_law3" stiffness="-9376.80991" springlength="-1000000 0.00206009643">
-      <joint joint="T_J_L1-L2_3800004_tt" coef="1" />
-    </fixed>
-    <fixed name="T_J_L1-L2_3800004_tt_law4" stiffness="5208.21961" springlength="-0.00103004822 1000000">
-      <joint joint="T_J_L1-L2_3800004_tt" coef="1" />
-    </fixed>
-    <fixed name="T_J_L1-L2_3800004_tt_law5" stiffness="15829.0067" springlength="-0.00154507232 1000000">
-      <joint joint="T_J_L1-L2_3800004_tt" coef="1" />
-    </fixed>
-    <fixed name="T_J_L1-L2_3800004_tt_law6" stiffness="-9376.80991" springlength="-0.00206009643 1000000">
-      <joint joint="T_J_L1-L2_3800004_tt" coef="1" />
-    </fixed>
-    <fixed name="T_J_L1-L2_3800004_rr_law0" stiffness="76.1911962" springlength="0 0">
-      <joint joint="T_J_L1-L2_3800004_rr" coef="1" />
-    </fixed>
-    <fixed name="T_J_L1-L2_3800004_rr_law1" stiffness="454.325281" springlength="-1000000 0.0328121899">
-      <joint joint="T_J_L1-L2_3800004_rr" coef="1" />
-    </fixed>
-    <fixed name="T_J_L1-L2_3800004_rr_law2" stiffness="1379.34284" springlength="-1000000 0.0375245789">
-      <joint joint="T_J_L1-L2_3800004_rr" coef="1" />
-    </fixed>
-    <fixed name="T_J_L1-L2_3800004_rr_law3" stiffness="984.841758" springlength="-0.0328121899 1000000">
-      <joint joint="T_J_L1-L2_3800004_rr" coef="1" />
-    </fixed>
-    <fixed name="T_J_L1-L2_3800004_rr_law4" stiffness="-106.103296" springlength="-0.0375245789 1000000">
-      <joint joint="T_J_L1-L2_3800004_rr" coef="1" />
-    </fixed>
-    <fixed name="T_J_L1-L2_3800004_rs_law0" stiffness="45.6176589" springlength="0 0">
-      <joint joint="T_J_L1-L2_3800004_rs" coef="1" />
-    </fixed>
-    <fixed name="T_J_L1-L2_3800004_rs_law1" stiffness="142.8553" springlength="-1000000 0.0548033385">
-      <joint joint="T_J_L1-L2_3800004_rs" coef="1" />
-    </fixed>
-    <fixed name="T_J_L1-L2_3800004_rs_law2" stiffness="122.917147" springlength="-1000000 0.0680678408">
-      <joint joint="T_J_L1-L2_3800004_rs" coef="1" />
-    </fixed>
-    <fixed name="T_J_L1-L2_3800004_rs_law3" stiffness="-68.6113791" springlength="-1000000 0.0760963554">
-      <joint joint="T_J_L1-L2_3800004_rs" coef="1" />
-    </fixed>
-    <fixed name="T_J_L1-L2_3800004_rs_law4" stiffness="142.8553" springlength="-0.0548033385 1000000">
-      <joint joint="T_J_L1-L2_3800004_rs" coef="1" />
-    </fixed>
-    <fixed name="T_J_L1-L2_3800004_rs_law5" stiffness="122.917147" springlength="-0.0680678408 1000000">
-      <joint joint="T_J_L1-L2_3800004_rs" coef="1" />
-    </fixed>
-    <fixed name="T_J_L1-L2_3800004_rs_law6" stiffness="-68.6113791" springlength="-0.0760963554 1000000">
-      <joint joint="T_J_L1-L2_3800004_rs" coef="1" />
-    </fixed>
-    <fixed name="T_J_L1-L2_3800004_rt_law0" stiffness="37.8940341" springlength="0 0">
-      <joint joint="T_J_L1-L2_3800004_rt" coef="1" />
-    </fixed>
-    <fixed name="T_J_L1-L2_3800004_rt_law1" stiffness="206.959725" springlength="-1000000 0.0659734457">
-      <joint joint="T_J_L1-L2_3800004_rt" coef="1" />
-    </fixed>
-    <fixed name="T_J_L1-L2_3800004_rt_law2" stiffness="-76.33676" springlength="-1000000 0.086393798">
-      <joint joint="T_J_L1-L2_3800004_rt" coef="1" />
-    </fixed>
-    <fixed name="T_J_L1-L2_3800004_rt_law3" stiffness="13.2629119" springlength="0 1000000">
-      <joint joint="T_J_L1-L2_3800004_rt" coef="1" />
-    </fixed>
-    <fixed name="T_J_L1-L2_3800004_rt_law4" stiffness="106.249042" springlength="-0.0488692191 1000000">
-      <joint joint="T_J_L1-L2_3800004_rt" coef="1" />
-    </fixed>
-    <fixed name="T_J_L1-L2_3800004_rt_law5" stiffness="328.151466" springlength="-0.0647517152 1000000">
-      <joint joint="T_J_L1-L2_3800004_rt" coef="1" />
-    </fixed>
-    <fixed name="T_J_T12-L1_3800005_tr_law0" stiffness="486194.219" springlength="0 0">
-      <joint joint="T_J_T12-L1_3800005_tr" coef="1" />
-    </fixed>
-    <fixed name="T_J_T12-L1_3800005_tr_law1" stiffness="-294869.148" springlength="-1000000 0.000197733306">
-      <joint joint="T_J_T12-L1_3800005_tr" coef="1" />
-    </fixed>
-    <fixed name="T_J_T12-L1_3800005_tr_law2" stiffness="131268.491" springlength="-1000000 0.000395466613">
-      <joint joint="T_J_T12-L1_3800005_tr" coef="1" />
-    </fixed>
-    <fixed name="T_J_T12-L1_3800005_tr_law3" stiffness="813563.762" springlength="0 1000000">
-      <joint joint="T_J_T12-L1_3800005_tr" coef="1" />
-    </fixed>
-    <fixed name="T_J_T12-L1_3800005_tr_law4" stiffness="189490.215" springlength="-0.000258646685 1000000">
-      <joint joint="T_J_T12-L1_3800005_tr" coef="1" />
-    </fixed>
-    <fixed name="T_J_T12-L1_3800005_tr_law5" stiffness="594341.241" springlength="-0.00051729337 1000000">
-      <joint joint="T_J_T12-L1_3800005_tr" coef="1" />
-    </fixed>
-    <fixed name="T_J_T12-L1_3800005_tr_law6" stiffness="381488.452" springlength="-0.000775940055 1000000">
-      <joint joint="T_J_T12-L1_3800005_tr" coef="1" />
-    </fixed>
-    <fixed name="T_J_T12-L1_3800005_tr_law7" stiffness="-449728.433" springlength="-0.00103458674 1000000">
-      <joint joint="T_J_T12-L1_3800005_tr" coef="1" />
-    </fixed>
-    <fixed name="T_J_T12-L1_3800005_ts_law0" stiffness="95187.8886" springlength="0 0">
-      <joint joint="T_J_T12-L1_3800005_ts" coef="1" />
-    </fixed>
-    <fixed name="T_J_T12-L1_3800005_ts_law1" stiffness="32330.904" springlength="-1000000 0.00151514994">
-      <joint joint="T_J_T12-L1_3800005_ts" coef="1" />
-    </fixed>
-    <fixed name="T_J_T12-L1_3800005_ts_law2" stiffness="-29953.5063" springlength="-1000000 0.00454544982">
-      <joint joint="T_J_T12-L1_3800005_ts" coef="1" />
-    </fixed>
-    <fixed name="T_J_T12-L1_3800005_ts_law3" stiffness="-337.030934" springlength="-1000000 0.00606059976">
-      <joint joint="T_J_T12-L1_3800005_ts" coef="1" />
-    </fixed>
-    <fixed name="T_J_T12-L1_3800005_ts_law4" stiffness="54075.0366" springlength="0 1000000">
-      <joint joint="T_J_T12-L1_3800005_ts" coef="1" />
-    </fixed>
-    <fixed name="T_J_T12-L1_3800005_ts_law5" stiffness="80536.4754" springlength="-0.00124029454 1000000">
-      <joint joint="T_J_T12-L1_3800005_ts" coef="1" />
-    </fixed>
-    <fixed name="T_J_T12-L1_3800005_ts_law6" stiffness="99003.7422" springlength="-0.00248058909 1000000">
-      <joint joint="T_J_T12-L1_3800005_ts" coef="1" />
-    </fixed>
-    <fixed name="T_J_T12-L1_3800005_ts_law7" stiffness="-27628.7687" springlength="-0.00496117817 1000000">
-      <joint joint="T_J_T12-L1_3800005_ts" coef="1" />
-    </fixed>
-    <fixed name="T_J_T12-L1_3800005_tt_law0" stiffness="50466.9505" springlength="0 0">
-      <joint joint="T_J_T12-L1_3800005_tt" coef="1" />
-    </fixed>
-    <fixed name="T_J_T12-L1_3800005_tt_law1" stiffness="5208.21961" springlength="-1000000 0.00103004822">
-      <joint joint="T_J_T12-L1_3800005_tt" coef="1" />
-    </fixed>
-    <fixed name="T_J_T12-L1_3800005_tt_law2" stiffness="15829.0067" springlength="-1000000 0.00154507232">
-      <joint joint="T_J_T12-L1_3800005_tt" coef="1" />
-    </fixed>
-    <fixed name="T_J_T12-L1_3800005_tt_law3" stiffness="-9376.80991" springlength="-1000000 0.00206009643">
-      <joint joint="T_J_T12-L1_3800005_tt" coef="1" />
-    </fixed>
-    <fixed name="T_J_T12-L1_3800005_tt_law4" stiffness="5208.21961" springlength="-0.00103004822 1000000">
-      <joint joint="T_J_T12-L1_3800005_tt" coef="1" />
-    </fixed>
-    <fixed name="T_J_T12-L1_3800005_tt_law5" stiffness="15829.0067" springlength="-0.00154507232 1000000">
-      <joint joint="T_J_T12-L1_3800005_tt" coef="1" />
-    </fixed>
-    <fixed name="T_J_T12-L1_3800005_tt_law6" stiffness="-9376.80991" springlength="-0.00206009643 1000000">
-      <joint joint="T_J_T12-L1_3800005_tt" coef="1" />
-    </fixed>
-    <fixed name="T_J_T12-L1_3800005_rr_law0" stiffness="76.1911962" springlength="0 0">
-      <joint joint="T_J_T12-L1_3800005_rr" coef="1" />
-    </fixed>
-    <fixed name="T_J_T12-L1_3800005_rr_law1" stiffness="454.325281" springlength="-1000000 0.0328121899">
-      <joint joint="T_J_T12-L1_3800005_rr" coef="1" />
-    </fixed>
-    <fixed name="T_J_T12-L1_3800005_rr_law2" stiffness="1379.34284" springlength="-1000000 0.0375245789">
-      <joint joint="T_J_T12-L1_3800005_rr" coef="1" />
-    </fixed>
-    <fixed name="T_J_T12-L1_3800005_rr_law3" stiffness="984.841758" springlength="-0.0328121899 1000000">
-      <joint joint="T_J_T12-L1_3800005_rr" coef="1" />
-    </fixed>
-    <fixed name="T_J_T12-L1_3800005_rr_law4" stiffness="-106.103296" springlength="-0.0375245789 1000000">
-      <joint joint="T_J_T12-L1_3800005_rr" coef="1" />
-    </fixed>
-    <fixed name="T_J_T12-L1_3800005_rs_law0" stiffness="45.6176589" springlength="0 0">
-      <joint joint="T_J_T12-L1_3800005_rs" coef="1" />
-    </fixed>
-    <fixed name="T_J_T12-L1_3800005_rs_law1" stiffness="142.8553" springlength="-1000000 0.0548033385">
-      <joint joint="T_J_T12-L1_3800005_rs" coef="1" />
-    </fixed>
-    <fixed name="T_J_T12-L1_3800005_rs_law2" stiffness="122.917147" springlength="-1000000 0.0680678408">
-      <joint joint="T_J_T12-L1_3800005_rs" coef="1" />
-    </fixed>
-    <fixed name="T_J_T12-L1_3800005_rs_law3" stiffness="-68.6113791" springlength="-1000000 0.0760963554">
-      <joint joint="T_J_T12-L1_3800005_rs" coef="1" />
-    </fixed>
-    <fixed name="T_J_T12-L1_3800005_rs_law4" stiffness="142.8553" springlength="-0.0548033385 1000000">
-      <joint joint="T_J_T12-L1_3800005_rs" coef="1" />
-    </fixed>
-    <fixed name="T_J_T12-L1_3800005_rs_law5" stiffness="122.917147" springlength="-0.0680678408 1000000">
-      <joint joint="T_J_T12-L1_3800005_rs" coef="1" />
-    </fixed>
-    <fixed name="T_J_T12-L1_3800005_rs_law6" stiffness="-68.6113791" springlength="-0.0760963554 1000000">
-      <joint joint="T_J_T12-L1_3800005_rs" coef="1" />
-    </fixed>
-    <fixed name="T_J_T12-L1_3800005_rt_law0" stiffness="37.8940341" springlength="0 0">
-      <joint joint="T_J_T12-L1_3800005_rt" coef="1" />
-    </fixed>
-    <fixed name="T_J_T12-L1_3800005_rt_law1" stiffness="206.959725" springlength="-1000000 0.0659734457">
-      <joint joint="T_J_T12-L1_3800005_rt" coef="1" />
-    </fixed>
-    <fixed name="T_J_T12-L1_3800005_rt_law2" stiffness="-76.33676" springlength="-1000000 0.086393798">
-      <joint joint="T_J_T12-L1_3800005_rt" coef="1" />
-    </fixed>
-    <fixed name="T_J_T12-L1_3800005_rt_law3" stiffness="13.2629119" springlength="0 1000000">
-      <joint joint="T_J_T12-L1_3800005_rt" coef="1" />
-    </fixed>
-    <fixed name="T_J_T12-L1_3800005_rt_law4" stiffness="106.249042" springlength="-0.0488692191 1000000">
-      <joint joint="T_J_T12-L1_3800005_rt" coef="1" />
-    </fixed>
-    <fixed name="T_J_T12-L1_3800005_rt_law5" stiffness="328.151466" springlength="-0.0647517152 1000000">
-      <joint joint="T_J_T12-L1_3800005_rt" coef="1" />
-    </fixed>
-    <fixed name="T_J_T11-T12_3800006_tr_law0" stiffness="122913.907" springlength="0 0">
-      <joint joint="T_J_T11-T12_3800006_tr" coef="1" />
-    </fixed>
-    <fixed name="T_J_T11-T12_3800006_tr_law1" stiffness="109086.093" springlength="0 1000000">
-      <joint joint="T_J_T11-T12_3800006_tr" coef="1" />
-    </fixed>
-    <fixed name="T_J_T11-T12_3800006_ts_law0" stiffness="95187.8886" springlength="0 0">
-      <joint joint="T_J_T11-T12_3800006_ts" coef="1" />
-    </fixed>
-    <fixed name="T_J_T11-T12_3800006_ts_law1" stiffness="32330.904" springlength="-1000000 0.00151514994">
-      <joint joint="T_J_T11-T12_3800006_ts" coef="1" />
-    </fixed>
-    <fixed name="T_J_T11-T12_3800006_ts_law2" stiffness="-29953.5063" springlength="-1000000 0.00454544982">
-      <joint joint="T_J_T11-T12_3800006_ts" coef="1" />
-    </fixed>
-    <fixed name="T_J_T11-T12_3800006_ts_law3" stiffness="-337.030934" springlength="-1000000 0.00606059976">
-      <joint joint="T_J_T11-T12_3800006_ts" coef="1" />
-    </fixed>
-    <fixed name="T_J_T11-T12_3800006_ts_law4" stiffness="54075.0366" springlength="0 1000000">
-      <joint joint="T_J_T11-T12_3800006_ts" coef="1" />
-    </fixed>
-    <fixed name="T_J_T11-T12_3800006_ts_law5" stiffness="80536.4754" springlength="-0.00124029454 1000000">
-      <joint joint="T_J_T11-T12_3800006_ts" coef="1" />
-    </fixed>
-    <fixed name="T_J_T11-T12_3800006_ts_law6" stiffness="99003.7422" springlength="-0.00248058909 1000000">
-      <joint joint="T_J_T11-T12_3800006_ts" coef="1" />
-    </fixed>
-    <fixed name="T_J_T11-T12_3800006_ts_law7" stiffness="-27628.7687" springlength="-0.00496117817 1000000">
-      <joint joint="T_J_T11-T12_3800006_ts" coef="1" />
-    </fixed>
-    <fixed name="T_J_T11-T12_3800006_tt_law0" stiffness="50466.9505" springlength="0 0">
-      <joint joint="T_J_T11-T12_3800006_tt" coef="1" />
-    </fixed>
-    <fixed name="T_J_T11-T12_3800006_tt_law1" stiffness="5208.21961" springlength="-1000000 0.00103004822">
-      <joint joint="T_J_T11-T12_3800006_tt" coef="1" />
-    </fixed>
-    <fixed name="T_J_T11-T12_3800006_tt_law2" stiffness="15829.0067" springlength="-1000000 0.00154507232">
-      <joint joint="T_J_T11-T12_3800006_tt" coef="1" />
-    </fixed>
-    <fixed name="T_J_T11-T12_3800006_tt_law3" stiffness="-9376.80991" springlength="-1000000 0.00206009643">
-      <joint joint="T_J_T11-T12_3800006_tt" coef="1" />
-    </fixed>
-    <fixed name="T_J_T11-T12_3800006_tt_law4" stiffness="5208.21961" springlength="-0.00103004822 1000000">
-      <joint joint="T_J_T11-T12_3800006_tt" coef="1" />
-    </fixed>
-    <fixed name="T_J_T11-T12_3800006_tt_law5" stiffness="15829.0067" springlength="-0.00154507232 1000000">
-      <joint joint="T_J_T11-T12_3800006_tt" coef="1" />
-    </fixed>
-    <fixed name="T_J_T11-T12_3800006_tt_law6" stiffness="-9376.80991" springlength="-0.00206009643 1000000">
-      <joint joint="T_J_T11-T12_3800006_tt" coef="1" />
-    </fixed>
-    <fixed name="T_J_T11-T12_3800006_rr_law0" stiffness="90.1453598" springlength="0.000149388351 0.000149388351">
-      <joint joint="T_J_T11-T12_3800006_rr" coef="1" />
-    </fixed>
-    <fixed name="T_J_T11-T12_3800006_rr_law1" stiffness="23.7209362" springlength="-1000000 0.00558505361">
-      <joint joint="T_J_T11-T12_3800006_rr" coef="1" />
-    </fixed>
-    <fixed name="T_J_T11-T12_3800006_rr_law2" stiffness="38.0341428" springlength="-1000000 0.0193731547">
-      <joint joint="T_J_T11-T12_3800006_rr" coef="1" />
-    </fixed>
-    <fixed name="T_J_T11-T12_3800006_rr_law3" stiffness="27.4602623" springlength="-1000000 0.0343829863">
-      <joint joint="T_J_T11-T12_3800006_rr" coef="1" />
-    </fixed>
-    <fixed name="T_J_T11-T12_3800006_rr_law4" stiffness="-7.47336233" springlength="-1000000 0.0504400154">
-      <joint joint="T_J_T11-T12_3800006_rr" coef="1" />
-    </fixed>
-    <fixed name="T_J_T11-T12_3800006_rr_law5" stiffness="25.2887842" springlength="-0.00750491578 1000000">
-      <joint joint="T_J_T11-T12_3800006_rr" coef="1" />
-    </fixed>
-    <fixed name="T_J_T11-T12_3800006_rr_law6" stiffness="36.4662948" springlength="-0.0193731547 1000000">
-      <joint joint="T_J_T11-T12_3800006_rr" coef="1" />
-    </fixed>
-    <fixed name="T_J_T11-T12_3800006_rr_law7" stiffness="27.4602623" springlength="-0.0343829863 1000000">
-      <joint joint="T_J_T11-T12_3800006_rr" coef="1" />
-    </fixed>
-    <fixed name="T_J_T11-T12_3800006_rr_law8" stiffness="-7.47336233" springlength="-0.0504400154 1000000">
-      <joint joint="T_J_T11-T12_3800006_rr" coef="1" />
-    </fixed>
-    <fixed name="T_J_T11-T12_3800006_rs_law0" stiffness="45.6176589" springlength="0 0">
-      <joint joint="T_J_T11-T12_3800006_rs" coef="1" />
-    </fixed>
-    <fixed name="T_J_T11-T12_3800006_rs_law1" stiffness="142.8553" springlength="-1000000 0.0548033385">
-      <joint joint="T_J_T11-T12_3800006_rs" coef="1" />
-    </fixed>
-    <fixed name="T_J_T11-T12_3800006_rs_law2" stiffness="122.917147" springlength="-1000000 0.0680678408">
-      <joint joint="T_J_T11-T12_3800006_rs" coef="1" />
-    </fixed>
-    <fixed name="T_J_T11-T12_3800006_rs_law3" stiffness="-68.6113791" springlength="-1000000 0.0760963554">
-      <joint joint="T_J_T11-T12_3800006_rs" coef="1" />
-    </fixed>
-    <fixed name="T_J_T11-T12_3800006_rs_law4" stiffness="142.8553" springlength="-0.0548033385 1000000">
-      <joint joint="T_J_T11-T12_3800006_rs" coef="1" />
-    </fixed>
-    <fixed name="T_J_T11-T12_3800006_rs_law5" stiffness="122.917147" springlength="-0.0680678408 1000000">
-      <joint joint="T_J_T11-T12_3800006_rs" coef="1" />
-    </fixed>
-    <fixed name="T_J_T11-T12_3800006_rs_law6" stiffness="-68.6113791" springlength="-0.0760963554 1000000">
-      <joint joint="T_J_T11-T12_3800006_rs" coef="1" />
-    </fixed>
-    <fixed name="T_J_T11-T12_3800006_rt_law0" stiffness="37.8940341" springlength="0 0">
-      <joint joint="T_J_T11-T12_3800006_rt" coef="1" />
-    </fixed>
-    <fixed name="T_J_T11-T12_3800006_rt_law1" stiffness="206.959725" springlength="-1000000 0.0659734457">
-      <joint joint="T_J_T11-T12_3800006_rt" coef="1" />
-    </fixed>
-    <fixed name="T_J_T11-T12_3800006_rt_law2" stiffness="-76.33676" springlength="-1000000 0.086393798">
-      <joint joint="T_J_T11-T12_3800006_rt" coef="1" />
-    </fixed>
-    <fixed name="T_J_T11-T12_3800006_rt_law3" stiffness="13.2629119" springlength="0 1000000">
-      <joint joint="T_J_T11-T12_3800006_rt" coef="1" />
-    </fixed>
-    <fixed name="T_J_T11-T12_3800006_rt_law4" stiffness="106.249042" springlength="-0.0488692191 1000000">
-      <joint joint="T_J_T11-T12_3800006_rt" coef="1" />
-    </fixed>
-    <fixed name="T_J_T11-T12_3800006_rt_law5" stiffness="328.151466" springlength="-0.0647517152 1000000">
-      <joint joint="T_J_T11-T12_3800006_rt" coef="1" />
-    </fixed>
-    <fixed name="T_J_T10-T11_3800007_tr_law0" stiffness="128000" springlength="0 0">
-      <joint joint="T_J_T10-T11_3800007_tr" coef="1" />
-    </fixed>
-    <fixed name="T_J_T10-T11_3800007_tr_law1" stiffness="95614.4578" springlength="0 1000000">
-      <joint joint="T_J_T10-T11_3800007_tr" coef="1" />
-    </fixed>
-    <fixed name="T_J_T10-T11_3800007_ts_law0" stiffness="95187.8886" springlength="0 0">
-      <joint joint="T_J_T10-T11_3800007_ts" coef="1" />
-    </fixed>
-    <fixed name="T_J_T10-T11_3800007_ts_law1" stiffness="32330.904" springlength="-1000000 0.00151514994">
-      <joint joint="T_J_T10-T11_3800007_ts" coef="1" />
-    </fixed>
-    <fixed name="T_J_T10-T11_3800007_ts_law2" stiffness="-29953.5063" springlength="-1000000 0.00454544982">
-      <joint joint="T_J_T10-T11_3800007_ts" coef="1" />
-    </fixed>
-    <fixed name="T_J_T10-T11_3800007_ts_law3" stiffness="-337.030934" springlength="-1000000 0.00606059976">
-      <joint joint="T_J_T10-T11_3800007_ts" coef="1" />
-    </fixed>
-    <fixed name="T_J_T10-T11_3800007_ts_law4" stiffness="54075.0366" springlength="0 1000000">
-      <joint joint="T_J_T10-T11_3800007_ts" coef="1" />
-    </fixed>
-    <fixed name="T_J_T10-T11_3800007_ts_law5" stiffness="80536.4754" springlength="-0.00124029454 1000000">
-      <joint joint="T_J_T10-T11_3800007_ts" coef="1" />
-    </fixed>
-    <fixed name="T_J_T10-T11_3800007_ts_law6" stiffness="99003.7422" springlength="-0.00248058909 1000000">
-      <joint joint="T_J_T10-T11_3800007_ts" coef="1" />
-    </fixed>
-    <fixed name="T_J_T10-T11_3800007_ts_law7" stiffness="-27628.7687" springlength="-0.00496117817 1000000">
-      <joint joint="T_J_T10-T11_3800007_ts" coef="1" />
-    </fixed>
-    <fixed name="T_J_T10-T11_3800007_tt_law0" stiffness="50466.9505" springlength="0 0">
-      <joint joint="T_J_T10-T11_3800007_tt" coef="1" />
-    </fixed>
-    <fixed name="T_J_T10-T11_3800007_tt_law1" stiffness="5208.21961" springlength="-1000000 0.00103004822">
-      <joint joint="T_J_T10-T11_3800007_tt" coef="1" />
-    </fixed>
-    <fixed name="T_J_T10-T11_3800007_tt_law2" stiffness="15829.0067" springlength="-1000000 0.00154507232">
-      <joint joint="T_J_T10-T11_3800007_tt" coef="1" />
-    </fixed>
-    <fixed name="T_J_T10-T11_3800007_tt_law3" stiffness="-9376.80991" springlength="-1000000 0.00206009643">
-      <joint joint="T_J_T10-T11_3800007_tt" coef="1" />
-    </fixed>
-    <fixed name="T_J_T10-T11_3800007_tt_law4" stiffness="5208.21961" springlength="-0.00103004822 1000000">
-      <joint joint="T_J_T10-T11_3800007_tt" coef="1" />
-    </fixed>
-    <fixed name="T_J_T10-T11_3800007_tt_law5" stiffness="15829.0067" springlength="-0.00154507232 1000000">
-      <joint joint="T_J_T10-T11_3800007_tt" coef="1" />
-    </fixed>
-    <fixed name="T_J_T10-T11_3800007_tt_law6" stiffness="-9376.80991" springlength="-0.00206009643 1000000">
-      <joint joint="T_J_T10-T11_3800007_tt" coef="1" />
-    </fixed>
-    <fixed name="T_J_T10-T11_3800007_rr_law0" stiffness="50.4748534" springlength="0.000717000126 0.000717000126">
-      <joint joint="T_J_T10-T11_3800007_rr" coef="1" />
-    </fixed>
-    <fixed name="T_J_T10-T11_3800007_rr_law1" stiffness="12.8520608" springlength="-1000000 0.0034906585">
-      <joint joint="T_J_T10-T11_3800007_rr" coef="1" />
-    </fixed>
-    <fixed name="T_J_T10-T11_3800007_rr_law2" stiffness="29.357435" springlength="-1000000 0.0167551608">
-      <joint joint="T_J_T10-T11_3800007_rr" coef="1" />
-    </fixed>
-    <fixed name="T_J_T10-T11_3800007_rr_law3" stiffness="35.1293127" springlength="-1000000 0.0286233997">
-      <joint joint="T_J_T10-T11_3800007_rr" coef="1" />
-    </fixed>
-    <fixed name="T_J_T10-T11_3800007_rr_law4" stiffness="39.115388" springlength="-1000000 0.0422369679">
-      <joint joint="T_J_T10-T11_3800007_rr" coef="1" />
-    </fixed>
-    <fixed name="T_J_T10-T11_3800007_rr_law5" stiffness="35.809862" springlength="-1000000 0.0603883921">
-      <joint joint="T_J_T10-T11_3800007_rr" coef="1" />
-    </fixed>
-    <fixed name="T_J_T10-T11_3800007_rr_law6" stiffness="17.5638847" springlength="-0.0111701072 1000000">
-      <joint joint="T_J_T10-T11_3800007_rr" coef="1" />
-    </fixed>
-    <fixed name="T_J_T10-T11_3800007_rr_law7" stiffness="22.4282821" springlength="-0.0167551608 1000000">
-      <joint joint="T_J_T10-T11_3800007_rr" coef="1" />
-    </fixed>
-    <fixed name="T_J_T10-T11_3800007_rr_law8" stiffness="34.4249037" springlength="-0.0267035376 1000000">
-      <joint joint="T_J_T10-T11_3800007_rr" coef="1" />
-    </fixed>
-    <fixed name="T_J_T10-T11_3800007_rr_law9" stiffness="42.037126" springlength="-0.0422369679 1000000">
-      <joint joint="T_J_T10-T11_3800007_rr" coef="1" />
-    </fixed>
-    <fixed name="T_J_T10-T11_3800007_rr_law10" stiffness="35.809862" springlength="-0.0603883921 1000000">
-      <joint joint="T_J_T10-T11_3800007_rr" coef="1" />
-    </fixed>
-    <fixed name="T_J_T10-T11_3800007_rs_law0" stiffness="45.6176589" springlength="0 0">
-      <joint joint="T_J_T10-T11_3800007_rs" coef="1" />
-    </fixed>
-    <fixed name="T_J_T10-T11_3800007_rs_law1" stiffness="142.8553" springlength="-1000000 0.0548033385">
-      <joint joint="T_J_T10-T11_3800007_rs" coef="1" />
-    </fixed>
-    <fixed name="T_J_T10-T11_3800007_rs_law2" stiffness="122.917147" springlength="-1000000 0.0680678408">
-      <joint joint="T_J_T10-T11_3800007_rs" coef="1" />
-    </fixed>
-    <fixed name="T_J_T10-T11_3800007_rs_law3" stiffness="-68.6113791" springlength="-1000000 0.0760963554">
-      <joint joint="T_J_T10-T11_3800007_rs" coef="1" />
-    </fixed>
-    <fixed name="T_J_T10-T11_3800007_rs_law4" stiffness="142.8553" springlength="-0.0548033385 1000000">
-      <joint joint="T_J_T10-T11_3800007_rs" coef="1" />
-    </fixed>
-    <fixed name="T_J_T10-T11_3800007_rs_law5" stiffness="122.917147" springlength="-0.0680678408 1000000">
-      <joint joint="T_J_T10-T11_3800007_rs" coef="1" />
-    </fixed>
-    <fixed name="T_J_T10-T11_3800007_rs_law6" stiffness="-68.6113791" springlength="-0.0760963554 1000000">
-      <joint joint="T_J_T10-T11_3800007_rs" coef="1" />
-    </fixed>
-    <fixed name="T_J_T10-T11_3800007_rt_law0" stiffness="37.8940341" springlength="0 0">
-      <joint joint="T_J_T10-T11_3800007_rt" coef="1" />
-    </fixed>
-    <fixed name="T_J_T10-T11_3800007_rt_law1" stiffness="206.959725" springlength="-1000000 0.0659734457">
-      <joint joint="T_J_T10-T11_3800007_rt" coef="1" />
-    </fixed>
-    <fixed name="T_J_T10-T11_3800007_rt_law2" stiffness="-76.33676" springlength="-1000000 0.086393798">
-      <joint joint="T_J_T10-T11_3800007_rt" coef="1" />
-    </fixed>
-    <fixed name="T_J_T10-T11_3800007_rt_law3" stiffness="13.2629119" springlength="0 1000000">
-      <joint joint="T_J_T10-T11_3800007_rt" coef="1" />
-    </fixed>
-    <fixed name="T_J_T10-T11_3800007_rt_law4" stiffness="106.249042" springlength="-0.0488692191 1000000">
-      <joint joint="T_J_T10-T11_3800007_rt" coef="1" />
-    </fixed>
-    <fixed name="T_J_T10-T11_3800007_rt_law5" stiffness="328.151466" springlength="-0.0647517152 1000000">
-      <joint joint="T_J_T10-T11_3800007_rt" coef="1" />
-    </fixed>
-    <fixed name="T_J_T9-T10_3800008_tr_law0" stiffness="128888.889" springlength="0 0">
-      <joint joint="T_J_T9-T10_3800008_tr" coef="1" />
-    </fixed>
-    <fixed name="T_J_T9-T10_3800008_tr_law1" stiffness="132519.562" springlength="0 1000000">
-      <joint joint="T_J_T9-T10_3800008_tr" coef="1" />
-    </fixed>
-    <fixed name="T_J_T9-T10_3800008_ts_law0" stiffness="95187.8886" springlength="0 0">
-      <joint joint="T_J_T9-T10_3800008_ts" coef="1" />
-    </fixed>
-    <fixed name="T_J_T9-T10_3800008_ts_law1" stiffness="32330.904" springlength="-1000000 0.00151514994">
-      <joint joint="T_J_T9-T10_3800008_ts" coef="1" />
-    </fixed>
-    <fixed name="T_J_T9-T10_3800008_ts_law2" stiffness="-29953.5063" springlength="-1000000 0.00454544982">
-      <joint joint="T_J_T9-T10_3800008_ts" coef="1" />
-    </fixed>
-    <fixed name="T_J_T9-T10_3800008_ts_law3" stiffness="-337.030934" springlength="-1000000 0.00606059976">
-      <joint joint="T_J_T9-T10_3800008_ts" coef="1" />
-    </fixed>
-    <fixed name="T_J_T9-T10_3800008_ts_law4" stiffness="54075.0366" springlength="0 1000000">
-      <joint joint="T_J_T9-T10_3800008_ts" coef="1" />
-    </fixed>
-    <fixed name="T_J_T9-T10_3800008_ts_law5" stiffness="80536.4754" springlength="-0.00124029454 1000000">
-      <joint joint="T_J_T9-T10_3800008_ts" coef="1" />
-    </fixed>
-    <fixed name="T_J_T9-T10_3800008_ts_law6" stiffness="99003.7422" springlength="-0.00248058909 1000000">
-      <joint joint="T_J_T9-T10_3800008_ts" coef="1" />
-    </fixed>
-    <fixed name="T_J_T9-T10_3800008_ts_law7" stiffness="-27628.7687" springlength="-0.00496117817 1000000">
-      <joint joint="T_J_T9-T10_3800008_ts" coef="1" />
-    </fixed>
-    <fixed name="T_J_T9-T10_3800008_tt_law0" stiffness="50466.9505" springlength="0 0">
-      <joint joint="T_J_T9-T10_3800008_tt" coef="1" />
-    </fixed>
-    <fixed name="T_J_T9-T10_3800008_tt_law1" stiffness="5208.21961" springlength="-1000000 0.00103004822">
-      <joint joint="T_J_T9-T10_3800008_tt" coef="1" />
-    </fixed>
-    <fixed name="T_J_T9-T10_3800008_tt_law2" stiffness="15829.0067" springlength="-1000000 0.00154507232">
-      <joint joint="T_J_T9-T10_3800008_tt" coef="1" />
-    </fixed>
-    <fixed name="T_J_T9-T10_3800008_tt_law3" stiffness="-9376.80991" springlength="-1000000 0.00206009643">
-      <joint joint="T_J_T9-T10_3800008_tt" coef="1" />
-    </fixed>
-    <fixed name="T_J_T9-T10_3800008_tt_law4" stiffness="5208.21961" springlength="-0.00103004822 1000000">
-      <joint joint="T_J_T9-T10_3800008_tt" coef="1" />
-    </fixed>
-    <fixed name="T_J_T9-T10_3800008_tt_law5" stiffness="15829.0067" springlength="-0.00154507232 1000000">
-      <joint joint="T_J_T9-T10_3800008_tt" coef="1" />
-    </fixed>
-    <fixed name="T_J_T9-T10_3800008_tt_law6" stiffness="-9376.80991" springlength="-0.00206009643 1000000">
-      <joint joint="T_J_T9-T10_3800008_tt" coef="1" />
-    </fixed>
-    <fixed name="T_J_T9-T10_3800008_rr_law0" stiffness="52.6857743" springlength="-0.000342520867 -0.000342520867">
-      <joint joint="T_J_T9-T10_3800008_rr" coef="1" />
-    </fixed>
-    <fixed name="T_J_T9-T10_3800008_rr_law1" stiffness="25.3693456" springlength="-1000000 0.0169296937">
-      <joint joint="T_J_T9-T10_3800008_rr" coef="1" />
-    </fixed>
-    <fixed name="T_J_T9-T10_3800008_rr_law2" stiffness="19.0293953" springlength="-1000000 0.0289724656">
-      <joint joint="T_J_T9-T10_3800008_rr" coef="1" />
-    </fixed>
-    <fixed name="T_J_T9-T10_3800008_rr_law3" stiffness="24.6690163" springlength="-1000000 0.0352556509">
-      <joint joint="T_J_T9-T10_3800008_rr" coef="1" />
-    </fixed>
-    <fixed name="T_J_T9-T10_3800008_rr_law4" stiffness="16.3702227" springlength="-1000000 0.0464257581">
-      <joint joint="T_J_T9-T10_3800008_rr" coef="1" />
-    </fixed>
-    <fixed name="T_J_T9-T10_3800008_rr_law5" stiffness="14.6649911" springlength="-1000000 0.0561996019">
-      <joint joint="T_J_T9-T10_3800008_rr" coef="1" />
-    </fixed>
-    <fixed name="T_J_T9-T10_3800008_rr_law6" stiffness="-3.81971841" springlength="-1000000 0.0698131701">
-      <joint joint="T_J_T9-T10_3800008_rr" coef="1" />
-    </fixed>
-    <fixed name="T_J_T9-T10_3800008_rr_law7" stiffness="23.7085984" springlength="-0.0134390352 1000000">
-      <joint joint="T_J_T9-T10_3800008_rr" coef="1" />
-    </fixed>
-    <fixed name="T_J_T9-T10_3800008_rr_law8" stiffness="27.5375065" springlength="-0.0312413936 1000000">
-      <joint joint="T_J_T9-T10_3800008_rr" coef="1" />
-    </fixed>
-    <fixed name="T_J_T9-T10_3800008_rr_law9" stiffness="24.9836247" springlength="-0.0387463094 1000000">
-      <joint joint="T_J_T9-T10_3800008_rr" coef="1" />
-    </fixed>
-    <fixed name="T_J_T9-T10_3800008_rr_law10" stiffness="9.20825032" springlength="-0.0464257581 1000000">
-      <joint joint="T_J_T9-T10_3800008_rr" coef="1" />
-    </fixed>
-    <fixed name="T_J_T9-T10_3800008_rr_law11" stiffness="14.6649911" springlength="-0.0561996019 1000000">
-      <joint joint="T_J_T9-T10_3800008_rr" coef="1" />
-    </fixed>
-    <fixed name="T_J_T9-T10_3800008_rr_law12" stiffness="-3.81971841" springlength="-0.0698131701 1000000">
-      <joint joint="T_J_T9-T10_3800008_rr" coef="1" />
-    </fixed>
-    <fixed name="T_J_T9-T10_3800008_rs_law0" stiffness="45.6176589" springlength="0 0">
-      <joint joint="T_J_T9-T10_3800008_rs" coef="1" />
-    </fixed>
-    <fixed name="T_J_T9-T10_3800008_rs_law1" stiffness="142.8553" springlength="-1000000 0.0548033385">
-      <joint joint="T_J_T9-T10_3800008_rs" coef="1" />
-    </fixed>
-    <fixed name="T_J_T9-T10_3800008_rs_law2" stiffness="122.917147" springlength="-1000000 0.0680678408">
-      <joint joint="T_J_T9-T10_3800008_rs" coef="1" />
-    </fixed>
-    <fixed name="T_J_T9-T10_3800008_rs_law3" stiffness="-68.6113791" springlength="-1000000 0.0760963554">
-      <joint joint="T_J_T9-T10_3800008_rs" coef="1" />
-    </fixed>
-    <fixed name="T_J_T9-T10_3800008_rs_law4" stiffness="142.8553" springlength="-0.0548033385 1000000">
-      <joint joint="T_J_T9-T10_3800008_rs" coef="1" />
-    </fixed>
-    <fixed name="T_J_T9-T10_3800008_rs_law5" stiffness="122.917147" springlength="-0.0680678408 1000000">
-      <joint joint="T_J_T9-T10_3800008_rs" coef="1" />
-    </fixed>
-    <fixed name="T_J_T9-T10_3800008_rs_law6" stiffness="-68.6113791" springlength="-0.0760963554 1000000">
-      <joint joint="T_J_T9-T10_3800008_rs" coef="1" />
-    </fixed>
-    <fixed name="T_J_T9-T10_3800008_rt_law0" stiffness="37.8940341" springlength="0 0">
-      <joint joint="T_J_T9-T10_3800008_rt" coef="1" />
-    </fixed>
-    <fixed name="T_J_T9-T10_3800008_rt_law1" stiffness="206.959725" springlength="-1000000 0.0659734457">
-      <joint joint="T_J_T9-T10_3800008_rt" coef="1" />
-    </fixed>
-    <fixed name="T_J_T9-T10_3800008_rt_law2" stiffness="-76.33676" springlength="-1000000 0.086393798">
-      <joint joint="T_J_T9-T10_3800008_rt" coef="1" />
-    </fixed>
-    <fixed name="T_J_T9-T10_3800008_rt_law3" stiffness="13.2629119" springlength="0 1000000">
-      <joint joint="T_J_T9-T10_3800008_rt" coef="1" />
-    </fixed>
-    <fixed name="T_J_T9-T10_3800008_rt_law4" stiffness="106.249042" springlength="-0.0488692191 1000000">
-      <joint joint="T_J_T9-T10_3800008_rt" coef="1" />
-    </fixed>
-    <fixed name="T_J_T9-T10_3800008_rt_law5" stiffness="328.151466" springlength="-0.0647517152 1000000">
-      <joint joint="T_J_T9-T10_3800008_rt" coef="1" />
-    </fixed>
-    <fixed name="T_J_T8-T9_3800009_tr_law0" stiffness="84748.8585" springlength="0 0">
-      <joint joint="T_J_T8-T9_3800009_tr" coef="1" />
-    </fixed>
-    <fixed name="T_J_T8-T9_3800009_tr_law1" stiffness="60251.1415" springlength="0 1000000">
-      <joint joint="T_J_T8-T9_3800009_tr" coef="1" />
-    </fixed>
-    <fixed name="T_J_T8-T9_3800009_ts_law0" stiffness="95187.8886" springlength="0 0">
-      <joint joint="T_J_T8-T9_3800009_ts" coef="1" />
-    </fixed>
-    <fixed name="T_J_T8-T9_3800009_ts_law1" stiffness="32330.904" springlength="-1000000 0.00151514994">
-      <joint joint="T_J_T8-T9_3800009_ts" coef="1" />
-    </fixed>
-    <fixed name="T_J_T8-T9_3800009_ts_law2" stiffness="-29953.5063" springlength="-1000000 0.00454544982">
-      <joint joint="T_J_T8-T9_3800009_ts" coef="1" />
-    </fixed>
-    <fixed name="T_J_T8-T9_3800009_ts_law3" stiffness="-337.030934" springlength="-1000000 0.00606059976">
-      <joint joint="T_J_T8-T9_3800009_ts" coef="1" />
-    </fixed>
-    <fixed name="T_J_T8-T9_3800009_ts_law4" stiffness="54075.0366" springlength="0 1000000">
-      <joint joint="T_J_T8-T9_3800009_ts" coef="1" />
-    </fixed>
-    <fixed name="T_J_T8-T9_3800009_ts_law5" stiffness="80536.4754" springlength="-0.00124029454 1000000">
-      <joint joint="T_J_T8-T9_3800009_ts" coef="1" />
-    </fixed>
-    <fixed name="T_J_T8-T9_3800009_ts_law6" stiffness="99003.7422" springlength="-0.00248058909 1000000">
-      <joint joint="T_J_T8-T9_3800009_ts" coef="1" />
-    </fixed>
-    <fixed name="T_J_T8-T9_3800009_ts_law7" stiffness="-27628.7687" springlength="-0.00496117817 1000000">
-      <joint joint="T_J_T8-T9_3800009_ts" coef="1" />
-    </fixed>
-    <fixed name="T_J_T8-T9_3800009_tt_law0" stiffness="50466.9505" springlength="0 0">
-      <joint joint="T_J_T8-T9_3800009_tt" coef="1" />
-    </fixed>
-    <fixed name="T_J_T8-T9_3800009_tt_law1" stiffness="5208.21961" springlength="-1000000 0.00103004822">
-      <joint joint="T_J_T8-T9_3800009_tt" coef="1" />
-    </fixed>
-    <fixed name="T_J_T8-T9_3800009_tt_law2" stiffness="15829.0067" springlength="-1000000 0.00154507232">
-      <joint joint="T_J_T8-T9_3800009_tt" coef="1" />
-    </fixed>
-    <fixed name="T_J_T8-T9_3800009_tt_law3" stiffness="-9376.80991" springlength="-1000000 0.00206009643">
-      <joint joint="T_J_T8-T9_3800009_tt" coef="1" />
-    </fixed>
-    <fixed name="T_J_T8-T9_3800009_tt_law4" stiffness="5208.21961" springlength="-0.00103004822 1000000">
-      <joint joint="T_J_T8-T9_3800009_tt" coef="1" />
-    </fixed>
-    <fixed name="T_J_T8-T9_3800009_tt_law5" stiffness="15829.0067" springlength="-0.00154507232 1000000">
-      <joint joint="T_J_T8-T9_3800009_tt" coef="1" />
-    </fixed>
-    <fixed name="T_J_T8-T9_3800009_tt_law6" stiffness="-9376.80991" springlength="-0.00206009643 1000000">
-      <joint joint="T_J_T8-T9_3800009_tt" coef="1" />
-    </fixed>
-    <fixed name="T_J_T8-T9_3800009_rr_law0" stiffness="35.9053552" springlength="0.000412194783 0.000412194783">
-      <joint joint="T_J_T8-T9_3800009_rr" coef="1" />
-    </fixed>
-    <fixed name="T_J_T8-T9_3800009_rr_law1" stiffness="11.6942155" springlength="-1000000 0.0109955743">
-      <joint joint="T_J_T8-T9_3800009_rr" coef="1" />
-    </fixed>
-    <fixed name="T_J_T8-T9_3800009_rr_law2" stiffness="17.4388818" springlength="-1000000 0.0223402144">
-      <joint joint="T_J_T8-T9_3800009_rr" coef="1" />
-    </fixed>
-    <fixed name="T_J_T8-T9_3800009_rr_law3" stiffness="25.1719239" springlength="-1000000 0.0287979327">
-      <joint joint="T_J_T8-T9_3800009_rr" coef="1" />
-    </fixed>
-    <fixed name="T_J_T8-T9_3800009_rr_law4" stiffness="30.193798" springlength="-1000000 0.0370009801">
-      <joint joint="T_J_T8-T9_3800009_rr" coef="1" />
-    </fixed>
-    <fixed name="T_J_T8-T9_3800009_rr_law5" stiffness="15.5778091" springlength="-1000000 0.049043752">
-      <joint joint="T_J_T8-T9_3800009_rr" coef="1" />
-    </fixed>
-    <fixed name="T_J_T8-T9_3800009_rr_law6" stiffness="24.26715" springlength="-1000000 0.0621337214">
-      <joint joint="T_J_T8-T9_3800009_rr" coef="1" />
-    </fixed>
-    <fixed name="T_J_T8-T9_3800009_rr_law7" stiffness="-5.55052939" springlength="-1000000 0.0733038286">
-      <joint joint="T_J_T8-T9_3800009_rr" coef="1" />
-    </fixed>
-    <fixed name="T_J_T8-T9_3800009_rr_law8" stiffness="21.3904243" springlength="-0.0151843645 1000000">
-      <joint joint="T_J_T8-T9_3800009_rr" coef="1" />
-    </fixed>
-    <fixed name="T_J_T8-T9_3800009_rr_law9" stiffness="32.9145968" springlength="-0.0287979327 1000000">
-      <joint joint="T_J_T8-T9_3800009_rr" coef="1" />
-    </fixed>
-    <fixed name="T_J_T8-T9_3800009_rr_law10" stiffness="30.193798" springlength="-0.0370009801 1000000">
-      <joint joint="T_J_T8-T9_3800009_rr" coef="1" />
-    </fixed>
-    <fixed name="T_J_T8-T9_3800009_rr_law11" stiffness="15.5778091" springlength="-0.049043752 1000000">
-      <joint joint="T_J_T8-T9_3800009_rr" coef="1" />
-    </fixed>
-    <fixed name="T_J_T8-T9_3800009_rr_law12" stiffness="24.26715" springlength="-0.0621337214 1000000">
-      <joint joint="T_J_T8-T9_3800009_rr" coef="1" />
-    </fixed>
-    <fixed name="T_J_T8-T9_3800009_rr_law13" stiffness="-5.55052939" springlength="-0.0733038286 1000000">
-      <joint joint="T_J_T8-T9_3800009_rr" coef="1" />
-    </fixed>
-    <fixed name="T_J_T8-T9_3800009_rs_law0" stiffness="45.6176589" springlength="0 0">
-      <joint joint="T_J_T8-T9_3800009_rs" coef="1" />
-    </fixed>
-    <fixed name="T_J_T8-T9_3800009_rs_law1" stiffness="142.8553" springlength="-1000000 0.0548033385">
-      <joint joint="T_J_T8-T9_3800009_rs" coef="1" />
-    </fixed>
-    <fixed name="T_J_T8-T9_3800009_rs_law2" stiffness="122.917147" springlength="-1000000 0.0680678408">
-      <joint joint="T_J_T8-T9_3800009_rs" coef="1" />
-    </fixed>
-    <fixed name="T_J_T8-T9_3800009_rs_law3" stiffness="-68.6113791" springlength="-1000000 0.0760963554">
-      <joint joint="T_J_T8-T9_3800009_rs" coef="1" />
-    </fixed>
-    <fixed name="T_J_T8-T9_3800009_rs_law4" stiffness="142.8553" springlength="-0.0548033385 1000000">
-      <joint joint="T_J_T8-T9_3800009_rs" coef="1" />
-    </fixed>
-    <fixed name="T_J_T8-T9_3800009_rs_law5" stiffness="122.917147" springlength="-0.0680678408 1000000">
-      <joint joint="T_J_T8-T9_3800009_rs" coef="1" />
-    </fixed>
-    <fixed name="T_J_T8-T9_3800009_rs_law6" stiffness="-68.6113791" springlength="-0.0760963554 1000000">
-      <joint joint="T_J_T8-T9_3800009_rs" coef="1" />
-    </fixed>
-    <fixed name="T_J_T8-T9_3800009_rt_law0" stiffness="37.8940341" springlength="0 0">
-      <joint joint="T_J_T8-T9_3800009_rt" coef="1" />
-    </fixed>
-    <fixed name="T_J_T8-T9_3800009_rt_law1" stiffness="206.959725" springlength="-1000000 0.0659734457">
-      <joint joint="T_J_T8-T9_3800009_rt" coef="1" />
-    </fixed>
-    <fixed name="T_J_T8-T9_3800009_rt_law2" stiffness="-76.33676" springlength="-1000000 0.086393798">
-      <joint joint="T_J_T8-T9_3800009_rt" coef="1" />
-    </fixed>
-    <fixed name="T_J_T8-T9_3800009_rt_law3" stiffness="13.2629119" springlength="0 1000000">
-      <joint joint="T_J_T8-T9_3800009_rt" coef="1" />
-    </fixed>
-    <fixed name="T_J_T8-T9_3800009_rt_law4" stiffness="106.249042" springlength="-0.0488692191 1000000">
-      <joint joint="T_J_T8-T9_3800009_rt" coef="1" />
-    </fixed>
-    <fixed name="T_J_T8-T9_3800009_rt_law5" stiffness="328.151466" springlength="-0.0647517152 1000000">
-      <joint joint="T_J_T8-T9_3800009_rt" coef="1" />
-    </fixed>
-    <fixed name="T_J_T7-T8_3800010_tr_law0" stiffness="68740.7407" springlength="0 0">
-      <joint joint="T_J_T7-T8_3800010_tr" coef="1" />
-    </fixed>
-    <fixed name="T_J_T7-T8_3800010_tr_law1" stiffness="22687.8307" springlength="0 1000000">
-      <joint joint="T_J_T7-T8_3800010_tr" coef="1" />
-    </fixed>
-    <fixed name="T_J_T7-T8_3800010_ts_law0" stiffness="95187.8886" springlength="0 0">
-      <joint joint="T_J_T7-T8_3800010_ts" coef="1" />
-    </fixed>
-    <fixed name="T_J_T7-T8_3800010_ts_law1" stiffness="32330.904" springlength="-1000000 0.00151514994">
-      <joint joint="T_J_T7-T8_3800010_ts" coef="1" />
-    </fixed>
-    <fixed name="T_J_T7-T8_3800010_ts_law2" stiffness="-29953.5063" springlength="-1000000 0.00454544982">
-      <joint joint="T_J_T7-T8_3800010_ts" coef="1" />
-    </fixed>
-    <fixed name="T_J_T7-T8_3800010_ts_law3" stiffness="-337.030934" springlength="-1000000 0.00606059976">
-      <joint joint="T_J_T7-T8_3800010_ts" coef="1" />
-    </fixed>
-    <fixed name="T_J_T7-T8_3800010_ts_law4" stiffness="54075.0366" springlength="0 1000000">
-      <joint joint="T_J_T7-T8_3800010_ts" coef="1" />
-    </fixed>
-    <fixed name="T_J_T7-T8_3800010_ts_law5" stiffness="80536.4754" springlength="-0.00124029454 1000000">
-      <joint joint="T_J_T7-T8_3800010_ts" coef="1" />
-    </fixed>
-    <fixed name="T_J_T7-T8_3800010_ts_law6" stiffness="99003.7422" springlength="-0.00248058909 1000000">
-      <joint joint="T_J_T7-T8_3800010_ts" coef="1" />
-    </fixed>
-    <fixed name="T_J_T7-T8_3800010_ts_law7" stiffness="-27628.7687" springlength="-0.00496117817 1000000">
-      <joint joint="T_J_T7-T8_3800010_ts" coef="1" />
-    </fixed>
-    <fixed name="T_J_T7-T8_3800010_tt_law0" stiffness="50466.9505" springlength="0 0">
-      <joint joint="T_J_T7-T8_3800010_tt" coef="1" />
-    </fixed>
-    <fixed name="T_J_T7-T8_3800010_tt_law1" stiffness="5208.21961" springlength="-1000000 0.00103004822">
-      <joint joint="T_J_T7-T8_3800010_tt" coef="1" />
-    </fixed>
-    <fixed name="T_J_T7-T8_3800010_tt_law2" stiffness="15829.0067" springlength="-1000000 0.00154507232">
-      <joint joint="T_J_T7-T8_3800010_tt" coef="1" />
-    </fixed>
-    <fixed name="T_J_T7-T8_3800010_tt_law3" stiffness="-9376.80991" springlength="-1000000 0.00206009643">
-      <joint joint="T_J_T7-T8_3800010_tt" coef="1" />
-    </fixed>
-    <fixed name="T_J_T7-T8_3800010_tt_law4" stiffness="5208.21961" springlength="-0.00103004822 1000000">
-      <joint joint="T_J_T7-T8_3800010_tt" coef="1" />
-    </fixed>
-    <fixed name="T_J_T7-T8_3800010_tt_law5" stiffness="15829.0067" springlength="-0.00154507232 1000000">
-      <joint joint="T_J_T7-T8_3800010_tt" coef="1" />
-    </fixed>
-    <fixed name="T_J_T7-T8_3800010_tt_law6" stiffness="-9376.80991" springlength="-0.00206009643 1000000">
-      <joint joint="T_J_T7-T8_3800010_tt" coef="1" />
-    </fixed>
-    <fixed name="T_J_T7-T8_3800010_rr_law0" stiffness="45.7078691" springlength="0 0">
-      <joint joint="T_J_T7-T8_3800010_rr" coef="1" />
-    </fixed>
-    <fixed name="T_J_T7-T8_3800010_rr_law1" stiffness="26.3211109" springlength="-1000000 0.0155334303">
-      <joint joint="T_J_T7-T8_3800010_rr" coef="1" />
-    </fixed>
-    <fixed name="T_J_T7-T8_3800010_rr_law2" stiffness="28.6059149" springlength="-1000000 0.0277507351">
-      <joint joint="T_J_T7-T8_3800010_rr" coef="1" />
-    </fixed>
-    <fixed name="T_J_T7-T8_3800010_rr_law3" stiffness="23.0719018" springlength="-1000000 0.0413643033">
-      <joint joint="T_J_T7-T8_3800010_rr" coef="1" />
-    </fixed>
-    <fixed name="T_J_T7-T8_3800010_rr_law4" stiffness="16.7324825" springlength="-1000000 0.049043752">
-      <joint joint="T_J_T7-T8_3800010_rr" coef="1" />
-    </fixed>
-    <fixed name="T_J_T7-T8_3800010_rr_law5" stiffness="15.8219375" springlength="-1000000 0.072256631">
-      <joint joint="T_J_T7-T8_3800010_rr" coef="1" />
-    </fixed>
-    <fixed name="T_J_T7-T8_3800010_rr_law6" stiffness="30.894097" springlength="-0.0155334303 1000000">
-      <joint joint="T_J_T7-T8_3800010_rr" coef="1" />
-    </fixed>
-    <fixed name="T_J_T7-T8_3800010_rr_law7" stiffness="27.7582038" springlength="-0.0315904595 1000000">
-      <joint joint="T_J_T7-T8_3800010_rr" coef="1" />
-    </fixed>
-    <fixed name="T_J_T7-T8_3800010_rr_law8" stiffness="19.3466268" springlength="-0.0413643033 1000000">
-      <joint joint="T_J_T7-T8_3800010_rr" coef="1" />
-    </fixed>
-    <fixed name="T_J_T7-T8_3800010_rr_law9" stiffness="16.7324825" springlength="-0.049043752 1000000">
-      <joint joint="T_J_T7-T8_3800010_rr" coef="1" />
-    </fixed>
-    <fixed name="T_J_T7-T8_3800010_rr_law10" stiffness="15.8219375" springlength="-0.072256631 1000000">
-      <joint joint="T_J_T7-T8_3800010_rr" coef="1" />
-    </fixed>
-    <fixed name="T_J_T7-T8_3800010_rs_law0" stiffness="45.6176589" springlength="0 0">
-      <joint joint="T_J_T7-T8_3800010_rs" coef="1" />
-    </fixed>
-    <fixed name="T_J_T7-T8_3800010_rs_law1" stiffness="142.8553" springlength="-1000000 0.0548033385">
-      <joint joint="T_J_T7-T8_3800010_rs" coef="1" />
-    </fixed>
-    <fixed name="T_J_T7-T8_3800010_rs_law2" stiffness="122.917147" springlength="-1000000 0.0680678408">
-      <joint joint="T_J_T7-T8_3800010_rs" coef="1" />
-    </fixed>
-    <fixed name="T_J_T7-T8_3800010_rs_law3" stiffness="-68.6113791" springlength="-1000000 0.0760963554">
-      <joint joint="T_J_T7-T8_3800010_rs" coef="1" />
-    </fixed>
-    <fixed name="T_J_T7-T8_3800010_rs_law4" stiffness="142.8553" springlength="-0.0548033385 1000000">
-      <joint joint="T_J_T7-T8_3800010_rs" coef="1" />
-    </fixed>
-    <fixed name="T_J_T7-T8_3800010_rs_law5" stiffness="122.917147" springlength="-0.0680678408 1000000">
-      <joint joint="T_J_T7-T8_3800010_rs" coef="1" />
-    </fixed>
-    <fixed name="T_J_T7-T8_3800010_rs_law6" stiffness="-68.6113791" springlength="-0.0760963554 1000000">
-      <joint joint="T_J_T7-T8_3800010_rs" coef="1" />
-    </fixed>
-    <fixed name="T_J_T7-T8_3800010_rt_law0" stiffness="37.8940341" springlength="0 0">
-      <joint joint="T_J_T7-T8_3800010_rt" coef="1" />
-    </fixed>
-    <fixed name="T_J_T7-T8_3800010_rt_law1" stiffness="206.959725" springlength="-1000000 0.0659734457">
-      <joint joint="T_J_T7-T8_3800010_rt" coef="1" />
-    </fixed>
-    <fixed name="T_J_T7-T8_3800010_rt_law2" stiffness="-76.33676" springlength="-1000000 0.086393798">
-      <joint joint="T_J_T7-T8_3800010_rt" coef="1" />
-    </fixed>
-    <fixed name="T_J_T7-T8_3800010_rt_law3" stiffness="13.2629119" springlength="0 1000000">
-      <joint joint="T_J_T7-T8_3800010_rt" coef="1" />
-    </fixed>
-    <fixed name="T_J_T7-T8_3800010_rt_law4" stiffness="106.249042" springlength="-0.0488692191 1000000">
-      <joint joint="T_J_T7-T8_3800010_rt" coef="1" />
-    </fixed>
-    <fixed name="T_J_T7-T8_3800010_rt_law5" stiffness="328.151466" springlength="-0.0647517152 1000000">
-      <joint joint="T_J_T7-T8_3800010_rt" coef="1" />
-    </fixed>
     <fixed name="T_J_T6-T7_3800011_tr_law0" stiffness="142769.231" springlength="0 0">
       <joint joint="T_J_T6-T7_3800011_tr" coef="1" />
     </fixed>
@@ -3567,9 +2097,1479 @@
     <fixed name="C0_C1_2900008_z_law6" stiffness="-10.0321988" springlength="-0.066168791 1000000">
       <joint joint="C0_C1_2900008_z" coef="1" />
     </fixed>
+    <fixed name="T_J_T7-T8_3800010_rt_law0" stiffness="37.8940341" springlength="0 0">
+      <joint joint="T_J_T7-T8_3800010_rt" coef="1" />
+    </fixed>
+    <fixed name="T_J_T7-T8_3800010_rt_law1" stiffness="206.959725" springlength="-1000000 0.0659734457">
+      <joint joint="T_J_T7-T8_3800010_rt" coef="1" />
+    </fixed>
+    <fixed name="T_J_T7-T8_3800010_rt_law2" stiffness="-76.33676" springlength="-1000000 0.086393798">
+      <joint joint="T_J_T7-T8_3800010_rt" coef="1" />
+    </fixed>
+    <fixed name="T_J_T7-T8_3800010_rt_law3" stiffness="13.2629119" springlength="0 1000000">
+      <joint joint="T_J_T7-T8_3800010_rt" coef="1" />
+    </fixed>
+    <fixed name="T_J_T7-T8_3800010_rt_law4" stiffness="106.249042" springlength="-0.0488692191 1000000">
+      <joint joint="T_J_T7-T8_3800010_rt" coef="1" />
+    </fixed>
+    <fixed name="T_J_T7-T8_3800010_rt_law5" stiffness="328.151466" springlength="-0.0647517152 1000000">
+      <joint joint="T_J_T7-T8_3800010_rt" coef="1" />
+    </fixed>
+    <fixed name="T_J_T7-T8_3800010_rs_law0" stiffness="45.6176589" springlength="0 0">
+      <joint joint="T_J_T7-T8_3800010_rs" coef="1" />
+    </fixed>
+    <fixed name="T_J_T7-T8_3800010_rs_law1" stiffness="142.8553" springlength="-1000000 0.0548033385">
+      <joint joint="T_J_T7-T8_3800010_rs" coef="1" />
+    </fixed>
+    <fixed name="T_J_T7-T8_3800010_rs_law2" stiffness="122.917147" springlength="-1000000 0.0680678408">
+      <joint joint="T_J_T7-T8_3800010_rs" coef="1" />
+    </fixed>
+    <fixed name="T_J_T7-T8_3800010_rs_law3" stiffness="-68.6113791" springlength="-1000000 0.0760963554">
+      <joint joint="T_J_T7-T8_3800010_rs" coef="1" />
+    </fixed>
+    <fixed name="T_J_T7-T8_3800010_rs_law4" stiffness="142.8553" springlength="-0.0548033385 1000000">
+      <joint joint="T_J_T7-T8_3800010_rs" coef="1" />
+    </fixed>
+    <fixed name="T_J_T7-T8_3800010_rs_law5" stiffness="122.917147" springlength="-0.0680678408 1000000">
+      <joint joint="T_J_T7-T8_3800010_rs" coef="1" />
+    </fixed>
+    <fixed name="T_J_T7-T8_3800010_rs_law6" stiffness="-68.6113791" springlength="-0.0760963554 1000000">
+      <joint joint="T_J_T7-T8_3800010_rs" coef="1" />
+    </fixed>
+    <fixed name="T_J_T7-T8_3800010_rr_law0" stiffness="45.7078691" springlength="0 0">
+      <joint joint="T_J_T7-T8_3800010_rr" coef="1" />
+    </fixed>
+    <fixed name="T_J_T7-T8_3800010_rr_law1" stiffness="26.3211109" springlength="-1000000 0.0155334303">
+      <joint joint="T_J_T7-T8_3800010_rr" coef="1" />
+    </fixed>
+    <fixed name="T_J_T7-T8_3800010_rr_law2" stiffness="28.6059149" springlength="-1000000 0.0277507351">
+      <joint joint="T_J_T7-T8_3800010_rr" coef="1" />
+    </fixed>
+    <fixed name="T_J_T7-T8_3800010_rr_law3" stiffness="23.0719018" springlength="-1000000 0.0413643033">
+      <joint joint="T_J_T7-T8_3800010_rr" coef="1" />
+    </fixed>
+    <fixed name="T_J_T7-T8_3800010_rr_law4" stiffness="16.7324825" springlength="-1000000 0.049043752">
+      <joint joint="T_J_T7-T8_3800010_rr" coef="1" />
+    </fixed>
+    <fixed name="T_J_T7-T8_3800010_rr_law5" stiffness="15.8219375" springlength="-1000000 0.072256631">
+      <joint joint="T_J_T7-T8_3800010_rr" coef="1" />
+    </fixed>
+    <fixed name="T_J_T7-T8_3800010_rr_law6" stiffness="30.894097" springlength="-0.0155334303 1000000">
+      <joint joint="T_J_T7-T8_3800010_rr" coef="1" />
+    </fixed>
+    <fixed name="T_J_T7-T8_3800010_rr_law7" stiffness="27.7582038" springlength="-0.0315904595 1000000">
+      <joint joint="T_J_T7-T8_3800010_rr" coef="1" />
+    </fixed>
+    <fixed name="T_J_T7-T8_3800010_rr_law8" stiffness="19.3466268" springlength="-0.0413643033 1000000">
+      <joint joint="T_J_T7-T8_3800010_rr" coef="1" />
+    </fixed>
+    <fixed name="T_J_T7-T8_3800010_rr_law9" stiffness="16.7324825" springlength="-0.049043752 1000000">
+      <joint joint="T_J_T7-T8_3800010_rr" coef="1" />
+    </fixed>
+    <fixed name="T_J_T7-T8_3800010_rr_law10" stiffness="15.8219375" springlength="-0.072256631 1000000">
+      <joint joint="T_J_T7-T8_3800010_rr" coef="1" />
+    </fixed>
+    <fixed name="T_J_T7-T8_3800010_tt_law0" stiffness="50466.9505" springlength="0 0">
+      <joint joint="T_J_T7-T8_3800010_tt" coef="1" />
+    </fixed>
+    <fixed name="T_J_T7-T8_3800010_tt_law1" stiffness="5208.21961" springlength="-1000000 0.00103004822">
+      <joint joint="T_J_T7-T8_3800010_tt" coef="1" />
+    </fixed>
+    <fixed name="T_J_T7-T8_3800010_tt_law2" stiffness="15829.0067" springlength="-1000000 0.00154507232">
+      <joint joint="T_J_T7-T8_3800010_tt" coef="1" />
+    </fixed>
+    <fixed name="T_J_T7-T8_3800010_tt_law3" stiffness="-9376.80991" springlength="-1000000 0.00206009643">
+      <joint joint="T_J_T7-T8_3800010_tt" coef="1" />
+    </fixed>
+    <fixed name="T_J_T7-T8_3800010_tt_law4" stiffness="5208.21961" springlength="-0.00103004822 1000000">
+      <joint joint="T_J_T7-T8_3800010_tt" coef="1" />
+    </fixed>
+    <fixed name="T_J_T7-T8_3800010_tt_law5" stiffness="15829.0067" springlength="-0.00154507232 1000000">
+      <joint joint="T_J_T7-T8_3800010_tt" coef="1" />
+    </fixed>
+    <fixed name="T_J_T7-T8_3800010_tt_law6" stiffness="-9376.80991" springlength="-0.00206009643 1000000">
+      <joint joint="T_J_T7-T8_3800010_tt" coef="1" />
+    </fixed>
+    <fixed name="T_J_T7-T8_3800010_ts_law0" stiffness="95187.8886" springlength="0 0">
+      <joint joint="T_J_T7-T8_3800010_ts" coef="1" />
+    </fixed>
+    <fixed name="T_J_T7-T8_3800010_ts_law1" stiffness="32330.904" springlength="-1000000 0.00151514994">
+      <joint joint="T_J_T7-T8_3800010_ts" coef="1" />
+    </fixed>
+    <fixed name="T_J_T7-T8_3800010_ts_law2" stiffness="-29953.5063" springlength="-1000000 0.00454544982">
+      <joint joint="T_J_T7-T8_3800010_ts" coef="1" />
+    </fixed>
+    <fixed name="T_J_T7-T8_3800010_ts_law3" stiffness="-337.030934" springlength="-1000000 0.00606059976">
+      <joint joint="T_J_T7-T8_3800010_ts" coef="1" />
+    </fixed>
+    <fixed name="T_J_T7-T8_3800010_ts_law4" stiffness="54075.0366" springlength="0 1000000">
+      <joint joint="T_J_T7-T8_3800010_ts" coef="1" />
+    </fixed>
+    <fixed name="T_J_T7-T8_3800010_ts_law5" stiffness="80536.4754" springlength="-0.00124029454 1000000">
+      <joint joint="T_J_T7-T8_3800010_ts" coef="1" />
+    </fixed>
+    <fixed name="T_J_T7-T8_3800010_ts_law6" stiffness="99003.7422" springlength="-0.00248058909 1000000">
+      <joint joint="T_J_T7-T8_3800010_ts" coef="1" />
+    </fixed>
+    <fixed name="T_J_T7-T8_3800010_ts_law7" stiffness="-27628.7687" springlength="-0.00496117817 1000000">
+      <joint joint="T_J_T7-T8_3800010_ts" coef="1" />
+    </fixed>
+    <fixed name="T_J_T7-T8_3800010_tr_law0" stiffness="68740.7407" springlength="0 0">
+      <joint joint="T_J_T7-T8_3800010_tr" coef="1" />
+    </fixed>
+    <fixed name="T_J_T7-T8_3800010_tr_law1" stiffness="22687.8307" springlength="0 1000000">
+      <joint joint="T_J_T7-T8_3800010_tr" coef="1" />
+    </fixed>
+    <fixed name="T_J_T8-T9_3800009_rt_law0" stiffness="37.8940341" springlength="0 0">
+      <joint joint="T_J_T8-T9_3800009_rt" coef="1" />
+    </fixed>
+    <fixed name="T_J_T8-T9_3800009_rt_law1" stiffness="206.959725" springlength="-1000000 0.0659734457">
+      <joint joint="T_J_T8-T9_3800009_rt" coef="1" />
+    </fixed>
+    <fixed name="T_J_T8-T9_3800009_rt_law2" stiffness="-76.33676" springlength="-1000000 0.086393798">
+      <joint joint="T_J_T8-T9_3800009_rt" coef="1" />
+    </fixed>
+    <fixed name="T_J_T8-T9_3800009_rt_law3" stiffness="13.2629119" springlength="0 1000000">
+      <joint joint="T_J_T8-T9_3800009_rt" coef="1" />
+    </fixed>
+    <fixed name="T_J_T8-T9_3800009_rt_law4" stiffness="106.249042" springlength="-0.0488692191 1000000">
+      <joint joint="T_J_T8-T9_3800009_rt" coef="1" />
+    </fixed>
+    <fixed name="T_J_T8-T9_3800009_rt_law5" stiffness="328.151466" springlength="-0.0647517152 1000000">
+      <joint joint="T_J_T8-T9_3800009_rt" coef="1" />
+    </fixed>
+    <fixed name="T_J_T8-T9_3800009_rs_law0" stiffness="45.6176589" springlength="0 0">
+      <joint joint="T_J_T8-T9_3800009_rs" coef="1" />
+    </fixed>
+    <fixed name="T_J_T8-T9_3800009_rs_law1" stiffness="142.8553" springlength="-1000000 0.0548033385">
+      <joint joint="T_J_T8-T9_3800009_rs" coef="1" />
+    </fixed>
+    <fixed name="T_J_T8-T9_3800009_rs_law2" stiffness="122.917147" springlength="-1000000 0.0680678408">
+      <joint joint="T_J_T8-T9_3800009_rs" coef="1" />
+    </fixed>
+    <fixed name="T_J_T8-T9_3800009_rs_law3" stiffness="-68.6113791" springlength="-1000000 0.0760963554">
+      <joint joint="T_J_T8-T9_3800009_rs" coef="1" />
+    </fixed>
+    <fixed name="T_J_T8-T9_3800009_rs_law4" stiffness="142.8553" springlength="-0.0548033385 1000000">
+      <joint joint="T_J_T8-T9_3800009_rs" coef="1" />
+    </fixed>
+    <fixed name="T_J_T8-T9_3800009_rs_law5" stiffness="122.917147" springlength="-0.0680678408 1000000">
+      <joint joint="T_J_T8-T9_3800009_rs" coef="1" />
+    </fixed>
+    <fixed name="T_J_T8-T9_3800009_rs_law6" stiffness="-68.6113791" springlength="-0.0760963554 1000000">
+      <joint joint="T_J_T8-T9_3800009_rs" coef="1" />
+    </fixed>
+    <fixed name="T_J_T8-T9_3800009_rr_law0" stiffness="35.9053552" springlength="0.000412194783 0.000412194783">
+      <joint joint="T_J_T8-T9_3800009_rr" coef="1" />
+    </fixed>
+    <fixed name="T_J_T8-T9_3800009_rr_law1" stiffness="11.6942155" springlength="-1000000 0.0109955743">
+      <joint joint="T_J_T8-T9_3800009_rr" coef="1" />
+    </fixed>
+    <fixed name="T_J_T8-T9_3800009_rr_law2" stiffness="17.4388818" springlength="-1000000 0.0223402144">
+      <joint joint="T_J_T8-T9_3800009_rr" coef="1" />
+    </fixed>
+    <fixed name="T_J_T8-T9_3800009_rr_law3" stiffness="25.1719239" springlength="-1000000 0.0287979327">
+      <joint joint="T_J_T8-T9_3800009_rr" coef="1" />
+    </fixed>
+    <fixed name="T_J_T8-T9_3800009_rr_law4" stiffness="30.193798" springlength="-1000000 0.0370009801">
+      <joint joint="T_J_T8-T9_3800009_rr" coef="1" />
+    </fixed>
+    <fixed name="T_J_T8-T9_3800009_rr_law5" stiffness="15.5778091" springlength="-1000000 0.049043752">
+      <joint joint="T_J_T8-T9_3800009_rr" coef="1" />
+    </fixed>
+    <fixed name="T_J_T8-T9_3800009_rr_law6" stiffness="24.26715" springlength="-1000000 0.0621337214">
+      <joint joint="T_J_T8-T9_3800009_rr" coef="1" />
+    </fixed>
+    <fixed name="T_J_T8-T9_3800009_rr_law7" stiffness="-5.55052939" springlength="-1000000 0.0733038286">
+      <joint joint="T_J_T8-T9_3800009_rr" coef="1" />
+    </fixed>
+    <fixed name="T_J_T8-T9_3800009_rr_law8" stiffness="21.3904243" springlength="-0.0151843645 1000000">
+      <joint joint="T_J_T8-T9_3800009_rr" coef="1" />
+    </fixed>
+    <fixed name="T_J_T8-T9_3800009_rr_law9" stiffness="32.9145968" springlength="-0.0287979327 1000000">
+      <joint joint="T_J_T8-T9_3800009_rr" coef="1" />
+    </fixed>
+    <fixed name="T_J_T8-T9_3800009_rr_law10" stiffness="30.193798" springlength="-0.0370009801 1000000">
+      <joint joint="T_J_T8-T9_3800009_rr" coef="1" />
+    </fixed>
+    <fixed name="T_J_T8-T9_3800009_rr_law11" stiffness="15.5778091" springlength="-0.049043752 1000000">
+      <joint joint="T_J_T8-T9_3800009_rr" coef="1" />
+    </fixed>
+    <fixed name="T_J_T8-T9_3800009_rr_law12" stiffness="24.26715" springlength="-0.0621337214 1000000">
+      <joint joint="T_J_T8-T9_3800009_rr" coef="1" />
+    </fixed>
+    <fixed name="T_J_T8-T9_3800009_rr_law13" stiffness="-5.55052939" springlength="-0.0733038286 1000000">
+      <joint joint="T_J_T8-T9_3800009_rr" coef="1" />
+    </fixed>
+    <fixed name="T_J_T8-T9_3800009_tt_law0" stiffness="50466.9505" springlength="0 0">
+      <joint joint="T_J_T8-T9_3800009_tt" coef="1" />
+    </fixed>
+    <fixed name="T_J_T8-T9_3800009_tt_law1" stiffness="5208.21961" springlength="-1000000 0.00103004822">
+      <joint joint="T_J_T8-T9_3800009_tt" coef="1" />
+    </fixed>
+    <fixed name="T_J_T8-T9_3800009_tt_law2" stiffness="15829.0067" springlength="-1000000 0.00154507232">
+      <joint joint="T_J_T8-T9_3800009_tt" coef="1" />
+    </fixed>
+    <fixed name="T_J_T8-T9_3800009_tt_law3" stiffness="-9376.80991" springlength="-1000000 0.00206009643">
+      <joint joint="T_J_T8-T9_3800009_tt" coef="1" />
+    </fixed>
+    <fixed name="T_J_T8-T9_3800009_tt_law4" stiffness="5208.21961" springlength="-0.00103004822 1000000">
+      <joint joint="T_J_T8-T9_3800009_tt" coef="1" />
+    </fixed>
+    <fixed name="T_J_T8-T9_3800009_tt_law5" stiffness="15829.0067" springlength="-0.00154507232 1000000">
+      <joint joint="T_J_T8-T9_3800009_tt" coef="1" />
+    </fixed>
+    <fixed name="T_J_T8-T9_3800009_tt_law6" stiffness="-9376.80991" springlength="-0.00206009643 1000000">
+      <joint joint="T_J_T8-T9_3800009_tt" coef="1" />
+    </fixed>
+    <fixed name="T_J_T8-T9_3800009_ts_law0" stiffness="95187.8886" springlength="0 0">
+      <joint joint="T_J_T8-T9_3800009_ts" coef="1" />
+    </fixed>
+    <fixed name="T_J_T8-T9_3800009_ts_law1" stiffness="32330.904" springlength="-1000000 0.00151514994">
+      <joint joint="T_J_T8-T9_3800009_ts" coef="1" />
+    </fixed>
+    <fixed name="T_J_T8-T9_3800009_ts_law2" stiffness="-29953.5063" springlength="-1000000 0.00454544982">
+      <joint joint="T_J_T8-T9_3800009_ts" coef="1" />
+    </fixed>
+    <fixed name="T_J_T8-T9_3800009_ts_law3" stiffness="-337.030934" springlength="-1000000 0.00606059976">
+      <joint joint="T_J_T8-T9_3800009_ts" coef="1" />
+    </fixed>
+    <fixed name="T_J_T8-T9_3800009_ts_law4" stiffness="54075.0366" springlength="0 1000000">
+      <joint joint="T_J_T8-T9_3800009_ts" coef="1" />
+    </fixed>
+    <fixed name="T_J_T8-T9_3800009_ts_law5" stiffness="80536.4754" springlength="-0.00124029454 1000000">
+      <joint joint="T_J_T8-T9_3800009_ts" coef="1" />
+    </fixed>
+    <fixed name="T_J_T8-T9_3800009_ts_law6" stiffness="99003.7422" springlength="-0.00248058909 1000000">
+      <joint joint="T_J_T8-T9_3800009_ts" coef="1" />
+    </fixed>
+    <fixed name="T_J_T8-T9_3800009_ts_law7" stiffness="-27628.7687" springlength="-0.00496117817 1000000">
+      <joint joint="T_J_T8-T9_3800009_ts" coef="1" />
+    </fixed>
+    <fixed name="T_J_T8-T9_3800009_tr_law0" stiffness="84748.8585" springlength="0 0">
+      <joint joint="T_J_T8-T9_3800009_tr" coef="1" />
+    </fixed>
+    <fixed name="T_J_T8-T9_3800009_tr_law1" stiffness="60251.1415" springlength="0 1000000">
+      <joint joint="T_J_T8-T9_3800009_tr" coef="1" />
+    </fixed>
+    <fixed name="T_J_T9-T10_3800008_rt_law0" stiffness="37.8940341" springlength="0 0">
+      <joint joint="T_J_T9-T10_3800008_rt" coef="1" />
+    </fixed>
+    <fixed name="T_J_T9-T10_3800008_rt_law1" stiffness="206.959725" springlength="-1000000 0.0659734457">
+      <joint joint="T_J_T9-T10_3800008_rt" coef="1" />
+    </fixed>
+    <fixed name="T_J_T9-T10_3800008_rt_law2" stiffness="-76.33676" springlength="-1000000 0.086393798">
+      <joint joint="T_J_T9-T10_3800008_rt" coef="1" />
+    </fixed>
+    <fixed name="T_J_T9-T10_3800008_rt_law3" stiffness="13.2629119" springlength="0 1000000">
+      <joint joint="T_J_T9-T10_3800008_rt" coef="1" />
+    </fixed>
+    <fixed name="T_J_T9-T10_3800008_rt_law4" stiffness="106.249042" springlength="-0.0488692191 1000000">
+      <joint joint="T_J_T9-T10_3800008_rt" coef="1" />
+    </fixed>
+    <fixed name="T_J_T9-T10_3800008_rt_law5" stiffness="328.151466" springlength="-0.0647517152 1000000">
+      <joint joint="T_J_T9-T10_3800008_rt" coef="1" />
+    </fixed>
+    <fixed name="T_J_T9-T10_3800008_rs_law0" stiffness="45.6176589" springlength="0 0">
+      <joint joint="T_J_T9-T10_3800008_rs" coef="1" />
+    </fixed>
+    <fixed name="T_J_T9-T10_3800008_rs_law1" stiffness="142.8553" springlength="-1000000 0.0548033385">
+      <joint joint="T_J_T9-T10_3800008_rs" coef="1" />
+    </fixed>
+    <fixed name="T_J_T9-T10_3800008_rs_law2" stiffness="122.917147" springlength="-1000000 0.0680678408">
+      <joint joint="T_J_T9-T10_3800008_rs" coef="1" />
+    </fixed>
+    <fixed name="T_J_T9-T10_3800008_rs_law3" stiffness="-68.6113791" springlength="-1000000 0.0760963554">
+      <joint joint="T_J_T9-T10_3800008_rs" coef="1" />
+    </fixed>
+    <fixed name="T_J_T9-T10_3800008_rs_law4" stiffness="142.8553" springlength="-0.0548033385 1000000">
+      <joint joint="T_J_T9-T10_3800008_rs" coef="1" />
+    </fixed>
+    <fixed name="T_J_T9-T10_3800008_rs_law5" stiffness="122.917147" springlength="-0.0680678408 1000000">
+      <joint joint="T_J_T9-T10_3800008_rs" coef="1" />
+    </fixed>
+    <fixed name="T_J_T9-T10_3800008_rs_law6" stiffness="-68.6113791" springlength="-0.0760963554 1000000">
+      <joint joint="T_J_T9-T10_3800008_rs" coef="1" />
+    </fixed>
+    <fixed name="T_J_T9-T10_3800008_rr_law0" stiffness="52.6857743" springlength="-0.000342520867 -0.000342520867">
+      <joint joint="T_J_T9-T10_3800008_rr" coef="1" />
+    </fixed>
+    <fixed name="T_J_T9-T10_3800008_rr_law1" stiffness="25.3693456" springlength="-1000000 0.0169296937">
+      <joint joint="T_J_T9-T10_3800008_rr" coef="1" />
+    </fixed>
+    <fixed name="T_J_T9-T10_3800008_rr_law2" stiffness="19.0293953" springlength="-1000000 0.0289724656">
+      <joint joint="T_J_T9-T10_3800008_rr" coef="1" />
+    </fixed>
+    <fixed name="T_J_T9-T10_3800008_rr_law3" stiffness="24.6690163" springlength="-1000000 0.0352556509">
+      <joint joint="T_J_T9-T10_3800008_rr" coef="1" />
+    </fixed>
+    <fixed name="T_J_T9-T10_3800008_rr_law4" stiffness="16.3702227" springlength="-1000000 0.0464257581">
+      <joint joint="T_J_T9-T10_3800008_rr" coef="1" />
+    </fixed>
+    <fixed name="T_J_T9-T10_3800008_rr_law5" stiffness="14.6649911" springlength="-1000000 0.0561996019">
+      <joint joint="T_J_T9-T10_3800008_rr" coef="1" />
+    </fixed>
+    <fixed name="T_J_T9-T10_3800008_rr_law6" stiffness="-3.81971841" springlength="-1000000 0.0698131701">
+      <joint joint="T_J_T9-T10_3800008_rr" coef="1" />
+    </fixed>
+    <fixed name="T_J_T9-T10_3800008_rr_law7" stiffness="23.7085984" springlength="-0.0134390352 1000000">
+      <joint joint="T_J_T9-T10_3800008_rr" coef="1" />
+    </fixed>
+    <fixed name="T_J_T9-T10_3800008_rr_law8" stiffness="27.5375065" springlength="-0.0312413936 1000000">
+      <joint joint="T_J_T9-T10_3800008_rr" coef="1" />
+    </fixed>
+    <fixed name="T_J_T9-T10_3800008_rr_law9" stiffness="24.9836247" springlength="-0.0387463094 1000000">
+      <joint joint="T_J_T9-T10_3800008_rr" coef="1" />
+    </fixed>
+    <fixed name="T_J_T9-T10_3800008_rr_law10" stiffness="9.20825032" springlength="-0.0464257581 1000000">
+      <joint joint="T_J_T9-T10_3800008_rr" coef="1" />
+    </fixed>
+    <fixed name="T_J_T9-T10_3800008_rr_law11" stiffness="14.6649911" springlength="-0.0561996019 1000000">
+      <joint joint="T_J_T9-T10_3800008_rr" coef="1" />
+    </fixed>
+    <fixed name="T_J_T9-T10_3800008_rr_law12" stiffness="-3.81971841" springlength="-0.0698131701 1000000">
+      <joint joint="T_J_T9-T10_3800008_rr" coef="1" />
+    </fixed>
+    <fixed name="T_J_T9-T10_3800008_tt_law0" stiffness="50466.9505" springlength="0 0">
+      <joint joint="T_J_T9-T10_3800008_tt" coef="1" />
+    </fixed>
+    <fixed name="T_J_T9-T10_3800008_tt_law1" stiffness="5208.21961" springlength="-1000000 0.00103004822">
+      <joint joint="T_J_T9-T10_3800008_tt" coef="1" />
+    </fixed>
+    <fixed name="T_J_T9-T10_3800008_tt_law2" stiffness="15829.0067" springlength="-1000000 0.00154507232">
+      <joint joint="T_J_T9-T10_3800008_tt" coef="1" />
+    </fixed>
+    <fixed name="T_J_T9-T10_3800008_tt_law3" stiffness="-9376.80991" springlength="-1000000 0.00206009643">
+      <joint joint="T_J_T9-T10_3800008_tt" coef="1" />
+    </fixed>
+    <fixed name="T_J_T9-T10_3800008_tt_law4" stiffness="5208.21961" springlength="-0.00103004822 1000000">
+      <joint joint="T_J_T9-T10_3800008_tt" coef="1" />
+    </fixed>
+    <fixed name="T_J_T9-T10_3800008_tt_law5" stiffness="15829.0067" springlength="-0.00154507232 1000000">
+      <joint joint="T_J_T9-T10_3800008_tt" coef="1" />
+    </fixed>
+    <fixed name="T_J_T9-T10_3800008_tt_law6" stiffness="-9376.80991" springlength="-0.00206009643 1000000">
+      <joint joint="T_J_T9-T10_3800008_tt" coef="1" />
+    </fixed>
+    <fixed name="T_J_T9-T10_3800008_ts_law0" stiffness="95187.8886" springlength="0 0">
+      <joint joint="T_J_T9-T10_3800008_ts" coef="1" />
+    </fixed>
+    <fixed name="T_J_T9-T10_3800008_ts_law1" stiffness="32330.904" springlength="-1000000 0.00151514994">
+      <joint joint="T_J_T9-T10_3800008_ts" coef="1" />
+    </fixed>
+    <fixed name="T_J_T9-T10_3800008_ts_law2" stiffness="-29953.5063" springlength="-1000000 0.00454544982">
+      <joint joint="T_J_T9-T10_3800008_ts" coef="1" />
+    </fixed>
+    <fixed name="T_J_T9-T10_3800008_ts_law3" stiffness="-337.030934" springlength="-1000000 0.00606059976">
+      <joint joint="T_J_T9-T10_3800008_ts" coef="1" />
+    </fixed>
+    <fixed name="T_J_T9-T10_3800008_ts_law4" stiffness="54075.0366" springlength="0 1000000">
+      <joint joint="T_J_T9-T10_3800008_ts" coef="1" />
+    </fixed>
+    <fixed name="T_J_T9-T10_3800008_ts_law5" stiffness="80536.4754" springlength="-0.00124029454 1000000">
+      <joint joint="T_J_T9-T10_3800008_ts" coef="1" />
+    </fixed>
+    <fixed name="T_J_T9-T10_3800008_ts_law6" stiffness="99003.7422" springlength="-0.00248058909 1000000">
+      <joint joint="T_J_T9-T10_3800008_ts" coef="1" />
+    </fixed>
+    <fixed name="T_J_T9-T10_3800008_ts_law7" stiffness="-27628.7687" springlength="-0.00496117817 1000000">
+      <joint joint="T_J_T9-T10_3800008_ts" coef="1" />
+    </fixed>
+    <fixed name="T_J_T9-T10_3800008_tr_law0" stiffness="128888.889" springlength="0 0">
+      <joint joint="T_J_T9-T10_3800008_tr" coef="1" />
+    </fixed>
+    <fixed name="T_J_T9-T10_3800008_tr_law1" stiffness="132519.562" springlength="0 1000000">
+      <joint joint="T_J_T9-T10_3800008_tr" coef="1" />
+    </fixed>
+    <fixed name="T_J_T10-T11_3800007_rt_law0" stiffness="37.8940341" springlength="0 0">
+      <joint joint="T_J_T10-T11_3800007_rt" coef="1" />
+    </fixed>
+    <fixed name="T_J_T10-T11_3800007_rt_law1" stiffness="206.959725" springlength="-1000000 0.0659734457">
+      <joint joint="T_J_T10-T11_3800007_rt" coef="1" />
+    </fixed>
+    <fixed name="T_J_T10-T11_3800007_rt_law2" stiffness="-76.33676" springlength="-1000000 0.086393798">
+      <joint joint="T_J_T10-T11_3800007_rt" coef="1" />
+    </fixed>
+    <fixed name="T_J_T10-T11_3800007_rt_law3" stiffness="13.2629119" springlength="0 1000000">
+      <joint joint="T_J_T10-T11_3800007_rt" coef="1" />
+    </fixed>
+    <fixed name="T_J_T10-T11_3800007_rt_law4" stiffness="106.249042" springlength="-0.0488692191 1000000">
+      <joint joint="T_J_T10-T11_3800007_rt" coef="1" />
+    </fixed>
+    <fixed name="T_J_T10-T11_3800007_rt_law5" stiffness="328.151466" springlength="-0.0647517152 1000000">
+      <joint joint="T_J_T10-T11_3800007_rt" coef="1" />
+    </fixed>
+    <fixed name="T_J_T10-T11_3800007_rs_law0" stiffness="45.6176589" springlength="0 0">
+      <joint joint="T_J_T10-T11_3800007_rs" coef="1" />
+    </fixed>
+    <fixed name="T_J_T10-T11_3800007_rs_law1" stiffness="142.8553" springlength="-1000000 0.0548033385">
+      <joint joint="T_J_T10-T11_3800007_rs" coef="1" />
+    </fixed>
+    <fixed name="T_J_T10-T11_3800007_rs_law2" stiffness="122.917147" springlength="-1000000 0.0680678408">
+      <joint joint="T_J_T10-T11_3800007_rs" coef="1" />
+    </fixed>
+    <fixed name="T_J_T10-T11_3800007_rs_law3" stiffness="-68.6113791" springlength="-1000000 0.0760963554">
+      <joint joint="T_J_T10-T11_3800007_rs" coef="1" />
+    </fixed>
+    <fixed name="T_J_T10-T11_3800007_rs_law4" stiffness="142.8553" springlength="-0.0548033385 1000000">
+      <joint joint="T_J_T10-T11_3800007_rs" coef="1" />
+    </fixed>
+    <fixed name="T_J_T10-T11_3800007_rs_law5" stiffness="122.917147" springlength="-0.0680678408 1000000">
+      <joint joint="T_J_T10-T11_3800007_rs" coef="1" />
+    </fixed>
+    <fixed name="T_J_T10-T11_3800007_rs_law6" stiffness="-68.6113791" springlength="-0.0760963554 1000000">
+      <joint joint="T_J_T10-T11_3800007_rs" coef="1" />
+    </fixed>
+    <fixed name="T_J_T10-T11_3800007_rr_law0" stiffness="50.4748534" springlength="0.000717000126 0.000717000126">
+      <joint joint="T_J_T10-T11_3800007_rr" coef="1" />
+    </fixed>
+    <fixed name="T_J_T10-T11_3800007_rr_law1" stiffness="12.8520608" springlength="-1000000 0.0034906585">
+      <joint joint="T_J_T10-T11_3800007_rr" coef="1" />
+    </fixed>
+    <fixed name="T_J_T10-T11_3800007_rr_law2" stiffness="29.357435" springlength="-1000000 0.0167551608">
+      <joint joint="T_J_T10-T11_3800007_rr" coef="1" />
+    </fixed>
+    <fixed name="T_J_T10-T11_3800007_rr_law3" stiffness="35.1293127" springlength="-1000000 0.0286233997">
+      <joint joint="T_J_T10-T11_3800007_rr" coef="1" />
+    </fixed>
+    <fixed name="T_J_T10-T11_3800007_rr_law4" stiffness="39.115388" springlength="-1000000 0.0422369679">
+      <joint joint="T_J_T10-T11_3800007_rr" coef="1" />
+    </fixed>
+    <fixed name="T_J_T10-T11_3800007_rr_law5" stiffness="35.809862" springlength="-1000000 0.0603883921">
+      <joint joint="T_J_T10-T11_3800007_rr" coef="1" />
+    </fixed>
+    <fixed name="T_J_T10-T11_3800007_rr_law6" stiffness="17.5638847" springlength="-0.0111701072 1000000">
+      <joint joint="T_J_T10-T11_3800007_rr" coef="1" />
+    </fixed>
+    <fixed name="T_J_T10-T11_3800007_rr_law7" stiffness="22.4282821" springlength="-0.0167551608 1000000">
+      <joint joint="T_J_T10-T11_3800007_rr" coef="1" />
+    </fixed>
+    <fixed name="T_J_T10-T11_3800007_rr_law8" stiffness="34.4249037" springlength="-0.0267035376 1000000">
+      <joint joint="T_J_T10-T11_3800007_rr" coef="1" />
+    </fixed>
+    <fixed name="T_J_T10-T11_3800007_rr_law9" stiffness="42.037126" springlength="-0.0422369679 1000000">
+      <joint joint="T_J_T10-T11_3800007_rr" coef="1" />
+    </fixed>
+    <fixed name="T_J_T10-T11_3800007_rr_law10" stiffness="35.809862" springlength="-0.0603883921 1000000">
+      <joint joint="T_J_T10-T11_3800007_rr" coef="1" />
+    </fixed>
+    <fixed name="T_J_T10-T11_3800007_tt_law0" stiffness="50466.9505" springlength="0 0">
+      <joint joint="T_J_T10-T11_3800007_tt" coef="1" />
+    </fixed>
+    <fixed name="T_J_T10-T11_3800007_tt_law1" stiffness="5208.21961" springlength="-1000000 0.00103004822">
+      <joint joint="T_J_T10-T11_3800007_tt" coef="1" />
+    </fixed>
+    <fixed name="T_J_T10-T11_3800007_tt_law2" stiffness="15829.0067" springlength="-1000000 0.00154507232">
+      <joint joint="T_J_T10-T11_3800007_tt" coef="1" />
+    </fixed>
+    <fixed name="T_J_T10-T11_3800007_tt_law3" stiffness="-9376.80991" springlength="-1000000 0.00206009643">
+      <joint joint="T_J_T10-T11_3800007_tt" coef="1" />
+    </fixed>
+    <fixed name="T_J_T10-T11_3800007_tt_law4" stiffness="5208.21961" springlength="-0.00103004822 1000000">
+      <joint joint="T_J_T10-T11_3800007_tt" coef="1" />
+    </fixed>
+    <fixed name="T_J_T10-T11_3800007_tt_law5" stiffness="15829.0067" springlength="-0.00154507232 1000000">
+      <joint joint="T_J_T10-T11_3800007_tt" coef="1" />
+    </fixed>
+    <fixed name="T_J_T10-T11_3800007_tt_law6" stiffness="-9376.80991" springlength="-0.00206009643 1000000">
+      <joint joint="T_J_T10-T11_3800007_tt" coef="1" />
+    </fixed>
+    <fixed name="T_J_T10-T11_3800007_ts_law0" stiffness="95187.8886" springlength="0 0">
+      <joint joint="T_J_T10-T11_3800007_ts" coef="1" />
+    </fixed>
+    <fixed name="T_J_T10-T11_3800007_ts_law1" stiffness="32330.904" springlength="-1000000 0.00151514994">
+      <joint joint="T_J_T10-T11_3800007_ts" coef="1" />
+    </fixed>
+    <fixed name="T_J_T10-T11_3800007_ts_law2" stiffness="-29953.5063" springlength="-1000000 0.00454544982">
+      <joint joint="T_J_T10-T11_3800007_ts" coef="1" />
+    </fixed>
+    <fixed name="T_J_T10-T11_3800007_ts_law3" stiffness="-337.030934" springlength="-1000000 0.00606059976">
+      <joint joint="T_J_T10-T11_3800007_ts" coef="1" />
+    </fixed>
+    <fixed name="T_J_T10-T11_3800007_ts_law4" stiffness="54075.0366" springlength="0 1000000">
+      <joint joint="T_J_T10-T11_3800007_ts" coef="1" />
+    </fixed>
+    <fixed name="T_J_T10-T11_3800007_ts_law5" stiffness="80536.4754" springlength="-0.00124029454 1000000">
+      <joint joint="T_J_T10-T11_3800007_ts" coef="1" />
+    </fixed>
+    <fixed name="T_J_T10-T11_3800007_ts_law6" stiffness="99003.7422" springlength="-0.00248058909 1000000">
+      <joint joint="T_J_T10-T11_3800007_ts" coef="1" />
+    </fixed>
+    <fixed name="T_J_T10-T11_3800007_ts_law7" stiffness="-27628.7687" springlength="-0.00496117817 1000000">
+      <joint joint="T_J_T10-T11_3800007_ts" coef="1" />
+    </fixed>
+    <fixed name="T_J_T10-T11_3800007_tr_law0" stiffness="128000" springlength="0 0">
+      <joint joint="T_J_T10-T11_3800007_tr" coef="1" />
+    </fixed>
+    <fixed name="T_J_T10-T11_3800007_tr_law1" stiffness="95614.4578" springlength="0 1000000">
+      <joint joint="T_J_T10-T11_3800007_tr" coef="1" />
+    </fixed>
+    <fixed name="T_J_T11-T12_3800006_rt_law0" stiffness="37.8940341" springlength="0 0">
+      <joint joint="T_J_T11-T12_3800006_rt" coef="1" />
+    </fixed>
+    <fixed name="T_J_T11-T12_3800006_rt_law1" stiffness="206.959725" springlength="-1000000 0.0659734457">
+      <joint joint="T_J_T11-T12_3800006_rt" coef="1" />
+    </fixed>
+    <fixed name="T_J_T11-T12_3800006_rt_law2" stiffness="-76.33676" springlength="-1000000 0.086393798">
+      <joint joint="T_J_T11-T12_3800006_rt" coef="1" />
+    </fixed>
+    <fixed name="T_J_T11-T12_3800006_rt_law3" stiffness="13.2629119" springlength="0 1000000">
+      <joint joint="T_J_T11-T12_3800006_rt" coef="1" />
+    </fixed>
+    <fixed name="T_J_T11-T12_3800006_rt_law4" stiffness="106.249042" springlength="-0.0488692191 1000000">
+      <joint joint="T_J_T11-T12_3800006_rt" coef="1" />
+    </fixed>
+    <fixed name="T_J_T11-T12_3800006_rt_law5" stiffness="328.151466" springlength="-0.0647517152 1000000">
+      <joint joint="T_J_T11-T12_3800006_rt" coef="1" />
+    </fixed>
+    <fixed name="T_J_T11-T12_3800006_rs_law0" stiffness="45.6176589" springlength="0 0">
+      <joint joint="T_J_T11-T12_3800006_rs" coef="1" />
+    </fixed>
+    <fixed name="T_J_T11-T12_3800006_rs_law1" stiffness="142.8553" springlength="-1000000 0.0548033385">
+      <joint joint="T_J_T11-T12_3800006_rs" coef="1" />
+    </fixed>
+    <fixed name="T_J_T11-T12_3800006_rs_law2" stiffness="122.917147" springlength="-1000000 0.0680678408">
+      <joint joint="T_J_T11-T12_3800006_rs" coef="1" />
+    </fixed>
+    <fixed name="T_J_T11-T12_3800006_rs_law3" stiffness="-68.6113791" springlength="-1000000 0.0760963554">
+      <joint joint="T_J_T11-T12_3800006_rs" coef="1" />
+    </fixed>
+    <fixed name="T_J_T11-T12_3800006_rs_law4" stiffness="142.8553" springlength="-0.0548033385 1000000">
+      <joint joint="T_J_T11-T12_3800006_rs" coef="1" />
+    </fixed>
+    <fixed name="T_J_T11-T12_3800006_rs_law5" stiffness="122.917147" springlength="-0.0680678408 1000000">
+      <joint joint="T_J_T11-T12_3800006_rs" coef="1" />
+    </fixed>
+    <fixed name="T_J_T11-T12_3800006_rs_law6" stiffness="-68.6113791" springlength="-0.0760963554 1000000">
+      <joint joint="T_J_T11-T12_3800006_rs" coef="1" />
+    </fixed>
+    <fixed name="T_J_T11-T12_3800006_rr_law0" stiffness="90.1453598" springlength="0.000149388351 0.000149388351">
+      <joint joint="T_J_T11-T12_3800006_rr" coef="1" />
+    </fixed>
+    <fixed name="T_J_T11-T12_3800006_rr_law1" stiffness="23.7209362" springlength="-1000000 0.00558505361">
+      <joint joint="T_J_T11-T12_3800006_rr" coef="1" />
+    </fixed>
+    <fixed name="T_J_T11-T12_3800006_rr_law2" stiffness="38.0341428" springlength="-1000000 0.0193731547">
+      <joint joint="T_J_T11-T12_3800006_rr" coef="1" />
+    </fixed>
+    <fixed name="T_J_T11-T12_3800006_rr_law3" stiffness="27.4602623" springlength="-1000000 0.0343829863">
+      <joint joint="T_J_T11-T12_3800006_rr" coef="1" />
+    </fixed>
+    <fixed name="T_J_T11-T12_3800006_rr_law4" stiffness="-7.47336233" springlength="-1000000 0.0504400154">
+      <joint joint="T_J_T11-T12_3800006_rr" coef="1" />
+    </fixed>
+    <fixed name="T_J_T11-T12_3800006_rr_law5" stiffness="25.2887842" springlength="-0.00750491578 1000000">
+      <joint joint="T_J_T11-T12_3800006_rr" coef="1" />
+    </fixed>
+    <fixed name="T_J_T11-T12_3800006_rr_law6" stiffness="36.4662948" springlength="-0.0193731547 1000000">
+      <joint joint="T_J_T11-T12_3800006_rr" coef="1" />
+    </fixed>
+    <fixed name="T_J_T11-T12_3800006_rr_law7" stiffness="27.4602623" springlength="-0.0343829863 1000000">
+      <joint joint="T_J_T11-T12_3800006_rr" coef="1" />
+    </fixed>
+    <fixed name="T_J_T11-T12_3800006_rr_law8" stiffness="-7.47336233" springlength="-0.0504400154 1000000">
+      <joint joint="T_J_T11-T12_3800006_rr" coef="1" />
+    </fixed>
+    <fixed name="T_J_T11-T12_3800006_tt_law0" stiffness="50466.9505" springlength="0 0">
+      <joint joint="T_J_T11-T12_3800006_tt" coef="1" />
+    </fixed>
+    <fixed name="T_J_T11-T12_3800006_tt_law1" stiffness="5208.21961" springlength="-1000000 0.00103004822">
+      <joint joint="T_J_T11-T12_3800006_tt" coef="1" />
+    </fixed>
+    <fixed name="T_J_T11-T12_3800006_tt_law2" stiffness="15829.0067" springlength="-1000000 0.00154507232">
+      <joint joint="T_J_T11-T12_3800006_tt" coef="1" />
+    </fixed>
+    <fixed name="T_J_T11-T12_3800006_tt_law3" stiffness="-9376.80991" springlength="-1000000 0.00206009643">
+      <joint joint="T_J_T11-T12_3800006_tt" coef="1" />
+    </fixed>
+    <fixed name="T_J_T11-T12_3800006_tt_law4" stiffness="5208.21961" springlength="-0.00103004822 1000000">
+      <joint joint="T_J_T11-T12_3800006_tt" coef="1" />
+    </fixed>
+    <fixed name="T_J_T11-T12_3800006_tt_law5" stiffness="15829.0067" springlength="-0.00154507232 1000000">
+      <joint joint="T_J_T11-T12_3800006_tt" coef="1" />
+    </fixed>
+    <fixed name="T_J_T11-T12_3800006_tt_law6" stiffness="-9376.80991" springlength="-0.00206009643 1000000">
+      <joint joint="T_J_T11-T12_3800006_tt" coef="1" />
+    </fixed>
+    <fixed name="T_J_T11-T12_3800006_ts_law0" stiffness="95187.8886" springlength="0 0">
+      <joint joint="T_J_T11-T12_3800006_ts" coef="1" />
+    </fixed>
+    <fixed name="T_J_T11-T12_3800006_ts_law1" stiffness="32330.904" springlength="-1000000 0.00151514994">
+      <joint joint="T_J_T11-T12_3800006_ts" coef="1" />
+    </fixed>
+    <fixed name="T_J_T11-T12_3800006_ts_law2" stiffness="-29953.5063" springlength="-1000000 0.00454544982">
+      <joint joint="T_J_T11-T12_3800006_ts" coef="1" />
+    </fixed>
+    <fixed name="T_J_T11-T12_3800006_ts_law3" stiffness="-337.030934" springlength="-1000000 0.00606059976">
+      <joint joint="T_J_T11-T12_3800006_ts" coef="1" />
+    </fixed>
+    <fixed name="T_J_T11-T12_3800006_ts_law4" stiffness="54075.0366" springlength="0 1000000">
+      <joint joint="T_J_T11-T12_3800006_ts" coef="1" />
+    </fixed>
+    <fixed name="T_J_T11-T12_3800006_ts_law5" stiffness="80536.4754" springlength="-0.00124029454 1000000">
+      <joint joint="T_J_T11-T12_3800006_ts" coef="1" />
+    </fixed>
+    <fixed name="T_J_T11-T12_3800006_ts_law6" stiffness="99003.7422" springlength="-0.00248058909 1000000">
+      <joint joint="T_J_T11-T12_3800006_ts" coef="1" />
+    </fixed>
+    <fixed name="T_J_T11-T12_3800006_ts_law7" stiffness="-27628.7687" springlength="-0.00496117817 1000000">
+      <joint joint="T_J_T11-T12_3800006_ts" coef="1" />
+    </fixed>
+    <fixed name="T_J_T11-T12_3800006_tr_law0" stiffness="122913.907" springlength="0 0">
+      <joint joint="T_J_T11-T12_3800006_tr" coef="1" />
+    </fixed>
+    <fixed name="T_J_T11-T12_3800006_tr_law1" stiffness="109086.093" springlength="0 1000000">
+      <joint joint="T_J_T11-T12_3800006_tr" coef="1" />
+    </fixed>
+    <fixed name="T_J_T12-L1_3800005_rt_law0" stiffness="37.8940341" springlength="0 0">
+      <joint joint="T_J_T12-L1_3800005_rt" coef="1" />
+    </fixed>
+    <fixed name="T_J_T12-L1_3800005_rt_law1" stiffness="206.959725" springlength="-1000000 0.0659734457">
+      <joint joint="T_J_T12-L1_3800005_rt" coef="1" />
+    </fixed>
+    <fixed name="T_J_T12-L1_3800005_rt_law2" stiffness="-76.33676" springlength="-1000000 0.086393798">
+      <joint joint="T_J_T12-L1_3800005_rt" coef="1" />
+    </fixed>
+    <fixed name="T_J_T12-L1_3800005_rt_law3" stiffness="13.2629119" springlength="0 1000000">
+      <joint joint="T_J_T12-L1_3800005_rt" coef="1" />
+    </fixed>
+    <fixed name="T_J_T12-L1_3800005_rt_law4" stiffness="106.249042" springlength="-0.0488692191 1000000">
+      <joint joint="T_J_T12-L1_3800005_rt" coef="1" />
+    </fixed>
+    <fixed name="T_J_T12-L1_3800005_rt_law5" stiffness="328.151466" springlength="-0.0647517152 1000000">
+      <joint joint="T_J_T12-L1_3800005_rt" coef="1" />
+    </fixed>
+    <fixed name="T_J_T12-L1_3800005_rs_law0" stiffness="45.6176589" springlength="0 0">
+      <joint joint="T_J_T12-L1_3800005_rs" coef="1" />
+    </fixed>
+    <fixed name="T_J_T12-L1_3800005_rs_law1" stiffness="142.8553" springlength="-1000000 0.0548033385">
+      <joint joint="T_J_T12-L1_3800005_rs" coef="1" />
+    </fixed>
+    <fixed name="T_J_T12-L1_3800005_rs_law2" stiffness="122.917147" springlength="-1000000 0.0680678408">
+      <joint joint="T_J_T12-L1_3800005_rs" coef="1" />
+    </fixed>
+    <fixed name="T_J_T12-L1_3800005_rs_law3" stiffness="-68.6113791" springlength="-1000000 0.0760963554">
+      <joint joint="T_J_T12-L1_3800005_rs" coef="1" />
+    </fixed>
+    <fixed name="T_J_T12-L1_3800005_rs_law4" stiffness="142.8553" springlength="-0.0548033385 1000000">
+      <joint joint="T_J_T12-L1_3800005_rs" coef="1" />
+    </fixed>
+    <fixed name="T_J_T12-L1_3800005_rs_law5" stiffness="122.917147" springlength="-0.0680678408 1000000">
+      <joint joint="T_J_T12-L1_3800005_rs" coef="1" />
+    </fixed>
+    <fixed name="T_J_T12-L1_3800005_rs_law6" stiffness="-68.6113791" springlength="-0.0760963554 1000000">
+      <joint joint="T_J_T12-L1_3800005_rs" coef="1" />
+    </fixed>
+    <fixed name="T_J_T12-L1_3800005_rr_law0" stiffness="76.1911962" springlength="0 0">
+      <joint joint="T_J_T12-L1_3800005_rr" coef="1" />
+    </fixed>
+    <fixed name="T_J_T12-L1_3800005_rr_law1" stiffness="454.325281" springlength="-1000000 0.0328121899">
+      <joint joint="T_J_T12-L1_3800005_rr" coef="1" />
+    </fixed>
+    <fixed name="T_J_T12-L1_3800005_rr_law2" stiffness="1379.34284" springlength="-1000000 0.0375245789">
+      <joint joint="T_J_T12-L1_3800005_rr" coef="1" />
+    </fixed>
+    <fixed name="T_J_T12-L1_3800005_rr_law3" stiffness="984.841758" springlength="-0.0328121899 1000000">
+      <joint joint="T_J_T12-L1_3800005_rr" coef="1" />
+    </fixed>
+    <fixed name="T_J_T12-L1_3800005_rr_law4" stiffness="-106.103296" springlength="-0.0375245789 1000000">
+      <joint joint="T_J_T12-L1_3800005_rr" coef="1" />
+    </fixed>
+    <fixed name="T_J_T12-L1_3800005_tt_law0" stiffness="50466.9505" springlength="0 0">
+      <joint joint="T_J_T12-L1_3800005_tt" coef="1" />
+    </fixed>
+    <fixed name="T_J_T12-L1_3800005_tt_law1" stiffness="5208.21961" springlength="-1000000 0.00103004822">
+      <joint joint="T_J_T12-L1_3800005_tt" coef="1" />
+    </fixed>
+    <fixed name="T_J_T12-L1_3800005_tt_law2" stiffness="15829.0067" springlength="-1000000 0.00154507232">
+      <joint joint="T_J_T12-L1_3800005_tt" coef="1" />
+    </fixed>
+    <fixed name="T_J_T12-L1_3800005_tt_law3" stiffness="-9376.80991" springlength="-1000000 0.00206009643">
+      <joint joint="T_J_T12-L1_3800005_tt" coef="1" />
+    </fixed>
+    <fixed name="T_J_T12-L1_3800005_tt_law4" stiffness="5208.21961" springlength="-0.00103004822 1000000">
+      <joint joint="T_J_T12-L1_3800005_tt" coef="1" />
+    </fixed>
+    <fixed name="T_J_T12-L1_3800005_tt_law5" stiffness="15829.0067" springlength="-0.00154507232 1000000">
+      <joint joint="T_J_T12-L1_3800005_tt" coef="1" />
+    </fixed>
+    <fixed name="T_J_T12-L1_3800005_tt_law6" stiffness="-9376.80991" springlength="-0.00206009643 1000000">
+      <joint joint="T_J_T12-L1_3800005_tt" coef="1" />
+    </fixed>
+    <fixed name="T_J_T12-L1_3800005_ts_law0" stiffness="95187.8886" springlength="0 0">
+      <joint joint="T_J_T12-L1_3800005_ts" coef="1" />
+    </fixed>
+    <fixed name="T_J_T12-L1_3800005_ts_law1" stiffness="32330.904" springlength="-1000000 0.00151514994">
+      <joint joint="T_J_T12-L1_3800005_ts" coef="1" />
+    </fixed>
+    <fixed name="T_J_T12-L1_3800005_ts_law2" stiffness="-29953.5063" springlength="-1000000 0.00454544982">
+      <joint joint="T_J_T12-L1_3800005_ts" coef="1" />
+    </fixed>
+    <fixed name="T_J_T12-L1_3800005_ts_law3" stiffness="-337.030934" springlength="-1000000 0.00606059976">
+      <joint joint="T_J_T12-L1_3800005_ts" coef="1" />
+    </fixed>
+    <fixed name="T_J_T12-L1_3800005_ts_law4" stiffness="54075.0366" springlength="0 1000000">
+      <joint joint="T_J_T12-L1_3800005_ts" coef="1" />
+    </fixed>
+    <fixed name="T_J_T12-L1_3800005_ts_law5" stiffness="80536.4754" springlength="-0.00124029454 1000000">
+      <joint joint="T_J_T12-L1_3800005_ts" coef="1" />
+    </fixed>
+    <fixed name="T_J_T12-L1_3800005_ts_law6" stiffness="99003.7422" springlength="-0.00248058909 1000000">
+      <joint joint="T_J_T12-L1_3800005_ts" coef="1" />
+    </fixed>
+    <fixed name="T_J_T12-L1_3800005_ts_law7" stiffness="-27628.7687" springlength="-0.00496117817 1000000">
+      <joint joint="T_J_T12-L1_3800005_ts" coef="1" />
+    </fixed>
+    <fixed name="T_J_T12-L1_3800005_tr_law0" stiffness="486194.219" springlength="0 0">
+      <joint joint="T_J_T12-L1_3800005_tr" coef="1" />
+    </fixed>
+    <fixed name="T_J_T12-L1_3800005_tr_law1" stiffness="-294869.148" springlength="-1000000 0.000197733306">
+      <joint joint="T_J_T12-L1_3800005_tr" coef="1" />
+    </fixed>
+    <fixed name="T_J_T12-L1_3800005_tr_law2" stiffness="131268.491" springlength="-1000000 0.000395466613">
+      <joint joint="T_J_T12-L1_3800005_tr" coef="1" />
+    </fixed>
+    <fixed name="T_J_T12-L1_3800005_tr_law3" stiffness="813563.762" springlength="0 1000000">
+      <joint joint="T_J_T12-L1_3800005_tr" coef="1" />
+    </fixed>
+    <fixed name="T_J_T12-L1_3800005_tr_law4" stiffness="189490.215" springlength="-0.000258646685 1000000">
+      <joint joint="T_J_T12-L1_3800005_tr" coef="1" />
+    </fixed>
+    <fixed name="T_J_T12-L1_3800005_tr_law5" stiffness="594341.241" springlength="-0.00051729337 1000000">
+      <joint joint="T_J_T12-L1_3800005_tr" coef="1" />
+    </fixed>
+    <fixed name="T_J_T12-L1_3800005_tr_law6" stiffness="381488.452" springlength="-0.000775940055 1000000">
+      <joint joint="T_J_T12-L1_3800005_tr" coef="1" />
+    </fixed>
+    <fixed name="T_J_T12-L1_3800005_tr_law7" stiffness="-449728.433" springlength="-0.00103458674 1000000">
+      <joint joint="T_J_T12-L1_3800005_tr" coef="1" />
+    </fixed>
+    <fixed name="T_J_L1-L2_3800004_rt_law0" stiffness="37.8940341" springlength="0 0">
+      <joint joint="T_J_L1-L2_3800004_rt" coef="1" />
+    </fixed>
+    <fixed name="T_J_L1-L2_3800004_rt_law1" stiffness="206.959725" springlength="-1000000 0.0659734457">
+      <joint joint="T_J_L1-L2_3800004_rt" coef="1" />
+    </fixed>
+    <fixed name="T_J_L1-L2_3800004_rt_law2" stiffness="-76.33676" springlength="-1000000 0.086393798">
+      <joint joint="T_J_L1-L2_3800004_rt" coef="1" />
+    </fixed>
+    <fixed name="T_J_L1-L2_3800004_rt_law3" stiffness="13.2629119" springlength="0 1000000">
+      <joint joint="T_J_L1-L2_3800004_rt" coef="1" />
+    </fixed>
+    <fixed name="T_J_L1-L2_3800004_rt_law4" stiffness="106.249042" springlength="-0.0488692191 1000000">
+      <joint joint="T_J_L1-L2_3800004_rt" coef="1" />
+    </fixed>
+    <fixed name="T_J_L1-L2_3800004_rt_law5" stiffness="328.151466" springlength="-0.0647517152 1000000">
+      <joint joint="T_J_L1-L2_3800004_rt" coef="1" />
+    </fixed>
+    <fixed name="T_J_L1-L2_3800004_rs_law0" stiffness="45.6176589" springlength="0 0">
+      <joint joint="T_J_L1-L2_3800004_rs" coef="1" />
+    </fixed>
+    <fixed name="T_J_L1-L2_3800004_rs_law1" stiffness="142.8553" springlength="-1000000 0.0548033385">
+      <joint joint="T_J_L1-L2_3800004_rs" coef="1" />
+    </fixed>
+    <fixed name="T_J_L1-L2_3800004_rs_law2" stiffness="122.917147" springlength="-1000000 0.0680678408">
+      <joint joint="T_J_L1-L2_3800004_rs" coef="1" />
+    </fixed>
+    <fixed name="T_J_L1-L2_3800004_rs_law3" stiffness="-68.6113791" springlength="-1000000 0.0760963554">
+      <joint joint="T_J_L1-L2_3800004_rs" coef="1" />
+    </fixed>
+    <fixed name="T_J_L1-L2_3800004_rs_law4" stiffness="142.8553" springlength="-0.0548033385 1000000">
+      <joint joint="T_J_L1-L2_3800004_rs" coef="1" />
+    </fixed>
+    <fixed name="T_J_L1-L2_3800004_rs_law5" stiffness="122.917147" springlength="-0.0680678408 1000000">
+      <joint joint="T_J_L1-L2_3800004_rs" coef="1" />
+    </fixed>
+    <fixed name="T_J_L1-L2_3800004_rs_law6" stiffness="-68.6113791" springlength="-0.0760963554 1000000">
+      <joint joint="T_J_L1-L2_3800004_rs" coef="1" />
+    </fixed>
+    <fixed name="T_J_L1-L2_3800004_rr_law0" stiffness="76.1911962" springlength="0 0">
+      <joint joint="T_J_L1-L2_3800004_rr" coef="1" />
+    </fixed>
+    <fixed name="T_J_L1-L2_3800004_rr_law1" stiffness="454.325281" springlength="-1000000 0.0328121899">
+      <joint joint="T_J_L1-L2_3800004_rr" coef="1" />
+    </fixed>
+    <fixed name="T_J_L1-L2_3800004_rr_law2" stiffness="1379.34284" springlength="-1000000 0.0375245789">
+      <joint joint="T_J_L1-L2_3800004_rr" coef="1" />
+    </fixed>
+    <fixed name="T_J_L1-L2_3800004_rr_law3" stiffness="984.841758" springlength="-0.0328121899 1000000">
+      <joint joint="T_J_L1-L2_3800004_rr" coef="1" />
+    </fixed>
+    <fixed name="T_J_L1-L2_3800004_rr_law4" stiffness="-106.103296" springlength="-0.0375245789 1000000">
+      <joint joint="T_J_L1-L2_3800004_rr" coef="1" />
+    </fixed>
+    <fixed name="T_J_L1-L2_3800004_tt_law0" stiffness="50466.9505" springlength="0 0">
+      <joint joint="T_J_L1-L2_3800004_tt" coef="1" />
+    </fixed>
+    <fixed name="T_J_L1-L2_3800004_tt_law1" stiffness="5208.21961" springlength="-1000000 0.00103004822">
+      <joint joint="T_J_L1-L2_3800004_tt" coef="1" />
+    </fixed>
+    <fixed name="T_J_L1-L2_3800004_tt_law2" stiffness="15829.0067" springlength="-1000000 0.00154507232">
+      <joint joint="T_J_L1-L2_3800004_tt" coef="1" />
+    </fixed>
+    <fixed name="T_J_L1-L2_3800004_tt_law3" stiffness="-9376.80991" springlength="-1000000 0.00206009643">
+      <joint joint="T_J_L1-L2_3800004_tt" coef="1" />
+    </fixed>
+    <fixed name="T_J_L1-L2_3800004_tt_law4" stiffness="5208.21961" springlength="-0.00103004822 1000000">
+      <joint joint="T_J_L1-L2_3800004_tt" coef="1" />
+    </fixed>
+    <fixed name="T_J_L1-L2_3800004_tt_law5" stiffness="15829.0067" springlength="-0.00154507232 1000000">
+      <joint joint="T_J_L1-L2_3800004_tt" coef="1" />
+    </fixed>
+    <fixed name="T_J_L1-L2_3800004_tt_law6" stiffness="-9376.80991" springlength="-0.00206009643 1000000">
+      <joint joint="T_J_L1-L2_3800004_tt" coef="1" />
+    </fixed>
+    <fixed name="T_J_L1-L2_3800004_ts_law0" stiffness="95187.8886" springlength="0 0">
+      <joint joint="T_J_L1-L2_3800004_ts" coef="1" />
+    </fixed>
+    <fixed name="T_J_L1-L2_3800004_ts_law1" stiffness="32330.904" springlength="-1000000 0.00151514994">
+      <joint joint="T_J_L1-L2_3800004_ts" coef="1" />
+    </fixed>
+    <fixed name="T_J_L1-L2_3800004_ts_law2" stiffness="-29953.5063" springlength="-1000000 0.00454544982">
+      <joint joint="T_J_L1-L2_3800004_ts" coef="1" />
+    </fixed>
+    <fixed name="T_J_L1-L2_3800004_ts_law3" stiffness="-337.030934" springlength="-1000000 0.00606059976">
+      <joint joint="T_J_L1-L2_3800004_ts" coef="1" />
+    </fixed>
+    <fixed name="T_J_L1-L2_3800004_ts_law4" stiffness="54075.0366" springlength="0 1000000">
+      <joint joint="T_J_L1-L2_3800004_ts" coef="1" />
+    </fixed>
+    <fixed name="T_J_L1-L2_3800004_ts_law5" stiffness="80536.4754" springlength="-0.00124029454 1000000">
+      <joint joint="T_J_L1-L2_3800004_ts" coef="1" />
+    </fixed>
+    <fixed name="T_J_L1-L2_3800004_ts_law6" stiffness="99003.7422" springlength="-0.00248058909 1000000">
+      <joint joint="T_J_L1-L2_3800004_ts" coef="1" />
+    </fixed>
+    <fixed name="T_J_L1-L2_3800004_ts_law7" stiffness="-27628.7687" springlength="-0.00496117817 1000000">
+      <joint joint="T_J_L1-L2_3800004_ts" coef="1" />
+    </fixed>
+    <fixed name="T_J_L1-L2_3800004_tr_law0" stiffness="486194.219" springlength="0 0">
+      <joint joint="T_J_L1-L2_3800004_tr" coef="1" />
+    </fixed>
+    <fixed name="T_J_L1-L2_3800004_tr_law1" stiffness="-294869.148" springlength="-1000000 0.000197733306">
+      <joint joint="T_J_L1-L2_3800004_tr" coef="1" />
+    </fixed>
+    <fixed name="T_J_L1-L2_3800004_tr_law2" stiffness="131268.491" springlength="-1000000 0.000395466613">
+      <joint joint="T_J_L1-L2_3800004_tr" coef="1" />
+    </fixed>
+    <fixed name="T_J_L1-L2_3800004_tr_law3" stiffness="813563.762" springlength="0 1000000">
+      <joint joint="T_J_L1-L2_3800004_tr" coef="1" />
+    </fixed>
+    <fixed name="T_J_L1-L2_3800004_tr_law4" stiffness="189490.215" springlength="-0.000258646685 1000000">
+      <joint joint="T_J_L1-L2_3800004_tr" coef="1" />
+    </fixed>
+    <fixed name="T_J_L1-L2_3800004_tr_law5" stiffness="594341.241" springlength="-0.00051729337 1000000">
+      <joint joint="T_J_L1-L2_3800004_tr" coef="1" />
+    </fixed>
+    <fixed name="T_J_L1-L2_3800004_tr_law6" stiffness="381488.452" springlength="-0.000775940055 1000000">
+      <joint joint="T_J_L1-L2_3800004_tr" coef="1" />
+    </fixed>
+    <fixed name="T_J_L1-L2_3800004_tr_law7" stiffness="-449728.433" springlength="-0.00103458674 1000000">
+      <joint joint="T_J_L1-L2_3800004_tr" coef="1" />
+    </fixed>
+    <fixed name="T_J_L2-L3_3800003_rt_law0" stiffness="31.1390106" springlength="0 0">
+      <joint joint="T_J_L2-L3_3800003_rt" coef="1" />
+    </fixed>
+    <fixed name="T_J_L2-L3_3800003_rt_law1" stiffness="95.6215638" springlength="-1000000 0.0802851456">
+      <joint joint="T_J_L2-L3_3800003_rt" coef="1" />
+    </fixed>
+    <fixed name="T_J_L2-L3_3800003_rt_law2" stiffness="159.718322" springlength="-1000000 0.100007366">
+      <joint joint="T_J_L2-L3_3800003_rt" coef="1" />
+    </fixed>
+    <fixed name="T_J_L2-L3_3800003_rt_law3" stiffness="244.037579" springlength="-1000000 0.108734012">
+      <joint joint="T_J_L2-L3_3800003_rt" coef="1" />
+    </fixed>
+    <fixed name="T_J_L2-L3_3800003_rt_law4" stiffness="15.9792291" springlength="0 1000000">
+      <joint joint="T_J_L2-L3_3800003_rt" coef="1" />
+    </fixed>
+    <fixed name="T_J_L2-L3_3800003_rt_law5" stiffness="143.867692" springlength="-0.0530580093 1000000">
+      <joint joint="T_J_L2-L3_3800003_rt" coef="1" />
+    </fixed>
+    <fixed name="T_J_L2-L3_3800003_rt_law6" stiffness="243.073004" springlength="-0.0661479786 1000000">
+      <joint joint="T_J_L2-L3_3800003_rt" coef="1" />
+    </fixed>
+    <fixed name="T_J_L2-L3_3800003_rt_law7" stiffness="361.715778" springlength="-0.0719075652 1000000">
+      <joint joint="T_J_L2-L3_3800003_rt" coef="1" />
+    </fixed>
+    <fixed name="T_J_L2-L3_3800003_rs_law0" stiffness="28.7053004" springlength="0 0">
+      <joint joint="T_J_L2-L3_3800003_rs" coef="1" />
+    </fixed>
+    <fixed name="T_J_L2-L3_3800003_rs_law1" stiffness="114.534148" springlength="-1000000 0.0870919297">
+      <joint joint="T_J_L2-L3_3800003_rs" coef="1" />
+    </fixed>
+    <fixed name="T_J_L2-L3_3800003_rs_law2" stiffness="112.545282" springlength="-1000000 0.104545222">
+      <joint joint="T_J_L2-L3_3800003_rs" coef="1" />
+    </fixed>
+    <fixed name="T_J_L2-L3_3800003_rs_law3" stiffness="62.5251573" springlength="-1000000 0.114319066">
+      <joint joint="T_J_L2-L3_3800003_rs" coef="1" />
+    </fixed>
+    <fixed name="T_J_L2-L3_3800003_rs_law4" stiffness="114.534148" springlength="-0.0870919297 1000000">
+      <joint joint="T_J_L2-L3_3800003_rs" coef="1" />
+    </fixed>
+    <fixed name="T_J_L2-L3_3800003_rs_law5" stiffness="112.545282" springlength="-0.104545222 1000000">
+      <joint joint="T_J_L2-L3_3800003_rs" coef="1" />
+    </fixed>
+    <fixed name="T_J_L2-L3_3800003_rs_law6" stiffness="62.5251573" springlength="-0.114319066 1000000">
+      <joint joint="T_J_L2-L3_3800003_rs" coef="1" />
+    </fixed>
+    <fixed name="T_J_L2-L3_3800003_rr_law0" stiffness="77.8475265" springlength="0 0">
+      <joint joint="T_J_L2-L3_3800003_rr" coef="1" />
+    </fixed>
+    <fixed name="T_J_L2-L3_3800003_rr_law1" stiffness="416.081607" springlength="-1000000 0.0321140582">
+      <joint joint="T_J_L2-L3_3800003_rr" coef="1" />
+    </fixed>
+    <fixed name="T_J_L2-L3_3800003_rr_law2" stiffness="56.9918237" springlength="-1000000 0.0371755131">
+      <joint joint="T_J_L2-L3_3800003_rr" coef="1" />
+    </fixed>
+    <fixed name="T_J_L2-L3_3800003_rr_law3" stiffness="131.171656" springlength="-1000000 0.0417133691">
+      <joint joint="T_J_L2-L3_3800003_rr" coef="1" />
+    </fixed>
+    <fixed name="T_J_L2-L3_3800003_rr_law4" stiffness="416.081607" springlength="-0.0321140582 1000000">
+      <joint joint="T_J_L2-L3_3800003_rr" coef="1" />
+    </fixed>
+    <fixed name="T_J_L2-L3_3800003_rr_law5" stiffness="56.9918237" springlength="-0.0371755131 1000000">
+      <joint joint="T_J_L2-L3_3800003_rr" coef="1" />
+    </fixed>
+    <fixed name="T_J_L2-L3_3800003_rr_law6" stiffness="131.171656" springlength="-0.0417133691 1000000">
+      <joint joint="T_J_L2-L3_3800003_rr" coef="1" />
+    </fixed>
+    <fixed name="T_J_L2-L3_3800003_tt_law0" stiffness="50466.9505" springlength="0 0">
+      <joint joint="T_J_L2-L3_3800003_tt" coef="1" />
+    </fixed>
+    <fixed name="T_J_L2-L3_3800003_tt_law1" stiffness="5208.21961" springlength="-1000000 0.00103004822">
+      <joint joint="T_J_L2-L3_3800003_tt" coef="1" />
+    </fixed>
+    <fixed name="T_J_L2-L3_3800003_tt_law2" stiffness="15829.0067" springlength="-1000000 0.00154507232">
+      <joint joint="T_J_L2-L3_3800003_tt" coef="1" />
+    </fixed>
+    <fixed name="T_J_L2-L3_3800003_tt_law3" stiffness="-9376.80991" springlength="-1000000 0.00206009643">
+      <joint joint="T_J_L2-L3_3800003_tt" coef="1" />
+    </fixed>
+    <fixed name="T_J_L2-L3_3800003_tt_law4" stiffness="5208.21961" springlength="-0.00103004822 1000000">
+      <joint joint="T_J_L2-L3_3800003_tt" coef="1" />
+    </fixed>
+    <fixed name="T_J_L2-L3_3800003_tt_law5" stiffness="15829.0067" springlength="-0.00154507232 1000000">
+      <joint joint="T_J_L2-L3_3800003_tt" coef="1" />
+    </fixed>
+    <fixed name="T_J_L2-L3_3800003_tt_law6" stiffness="-9376.80991" springlength="-0.00206009643 1000000">
+      <joint joint="T_J_L2-L3_3800003_tt" coef="1" />
+    </fixed>
+    <fixed name="T_J_L2-L3_3800003_ts_law0" stiffness="95187.8886" springlength="0 0">
+      <joint joint="T_J_L2-L3_3800003_ts" coef="1" />
+    </fixed>
+    <fixed name="T_J_L2-L3_3800003_ts_law1" stiffness="32330.904" springlength="-1000000 0.00151514994">
+      <joint joint="T_J_L2-L3_3800003_ts" coef="1" />
+    </fixed>
+    <fixed name="T_J_L2-L3_3800003_ts_law2" stiffness="-29953.5063" springlength="-1000000 0.00454544982">
+      <joint joint="T_J_L2-L3_3800003_ts" coef="1" />
+    </fixed>
+    <fixed name="T_J_L2-L3_3800003_ts_law3" stiffness="-337.030934" springlength="-1000000 0.00606059976">
+      <joint joint="T_J_L2-L3_3800003_ts" coef="1" />
+    </fixed>
+    <fixed name="T_J_L2-L3_3800003_ts_law4" stiffness="54075.0366" springlength="0 1000000">
+      <joint joint="T_J_L2-L3_3800003_ts" coef="1" />
+    </fixed>
+    <fixed name="T_J_L2-L3_3800003_ts_law5" stiffness="80536.4754" springlength="-0.00124029454 1000000">
+      <joint joint="T_J_L2-L3_3800003_ts" coef="1" />
+    </fixed>
+    <fixed name="T_J_L2-L3_3800003_ts_law6" stiffness="99003.7422" springlength="-0.00248058909 1000000">
+      <joint joint="T_J_L2-L3_3800003_ts" coef="1" />
+    </fixed>
+    <fixed name="T_J_L2-L3_3800003_ts_law7" stiffness="-27628.7687" springlength="-0.00496117817 1000000">
+      <joint joint="T_J_L2-L3_3800003_ts" coef="1" />
+    </fixed>
+    <fixed name="T_J_L2-L3_3800003_tr_law0" stiffness="486194.219" springlength="0 0">
+      <joint joint="T_J_L2-L3_3800003_tr" coef="1" />
+    </fixed>
+    <fixed name="T_J_L2-L3_3800003_tr_law1" stiffness="-294869.148" springlength="-1000000 0.000197733306">
+      <joint joint="T_J_L2-L3_3800003_tr" coef="1" />
+    </fixed>
+    <fixed name="T_J_L2-L3_3800003_tr_law2" stiffness="131268.491" springlength="-1000000 0.000395466613">
+      <joint joint="T_J_L2-L3_3800003_tr" coef="1" />
+    </fixed>
+    <fixed name="T_J_L2-L3_3800003_tr_law3" stiffness="813563.762" springlength="0 1000000">
+      <joint joint="T_J_L2-L3_3800003_tr" coef="1" />
+    </fixed>
+    <fixed name="T_J_L2-L3_3800003_tr_law4" stiffness="189490.215" springlength="-0.000258646685 1000000">
+      <joint joint="T_J_L2-L3_3800003_tr" coef="1" />
+    </fixed>
+    <fixed name="T_J_L2-L3_3800003_tr_law5" stiffness="594341.241" springlength="-0.00051729337 1000000">
+      <joint joint="T_J_L2-L3_3800003_tr" coef="1" />
+    </fixed>
+    <fixed name="T_J_L2-L3_3800003_tr_law6" stiffness="381488.452" springlength="-0.000775940055 1000000">
+      <joint joint="T_J_L2-L3_3800003_tr" coef="1" />
+    </fixed>
+    <fixed name="T_J_L2-L3_3800003_tr_law7" stiffness="-449728.433" springlength="-0.00103458674 1000000">
+      <joint joint="T_J_L2-L3_3800003_tr" coef="1" />
+    </fixed>
+    <fixed name="T_J_L3-L4_3800002_rt_law0" stiffness="28.7053004" springlength="0 0">
+      <joint joint="T_J_L3-L4_3800002_rt" coef="1" />
+    </fixed>
+    <fixed name="T_J_L3-L4_3800002_rt_law1" stiffness="185.084922" springlength="-1000000 0.0870919297">
+      <joint joint="T_J_L3-L4_3800002_rt" coef="1" />
+    </fixed>
+    <fixed name="T_J_L3-L4_3800002_rt_law2" stiffness="-78.6586664" springlength="-1000000 0.0987856357">
+      <joint joint="T_J_L3-L4_3800002_rt" coef="1" />
+    </fixed>
+    <fixed name="T_J_L3-L4_3800002_rt_law3" stiffness="48.5087628" springlength="-1000000 0.117286126">
+      <joint joint="T_J_L3-L4_3800002_rt" coef="1" />
+    </fixed>
+    <fixed name="T_J_L3-L4_3800002_rt_law4" stiffness="29.5221178" springlength="0 1000000">
+      <joint joint="T_J_L3-L4_3800002_rt" coef="1" />
+    </fixed>
+    <fixed name="T_J_L3-L4_3800002_rt_law5" stiffness="375.831518" springlength="-0.0429350996 1000000">
+      <joint joint="T_J_L3-L4_3800002_rt" coef="1" />
+    </fixed>
+    <fixed name="T_J_L3-L4_3800002_rt_law6" stiffness="-163.795825" springlength="-0.0486946861 1000000">
+      <joint joint="T_J_L3-L4_3800002_rt" coef="1" />
+    </fixed>
+    <fixed name="T_J_L3-L4_3800002_rt_law7" stiffness="106.682807" springlength="-0.0579449312 1000000">
+      <joint joint="T_J_L3-L4_3800002_rt" coef="1" />
+    </fixed>
+    <fixed name="T_J_L3-L4_3800002_rs_law0" stiffness="36.9173837" springlength="0 0">
+      <joint joint="T_J_L3-L4_3800002_rs" coef="1" />
+    </fixed>
+    <fixed name="T_J_L3-L4_3800002_rs_law1" stiffness="118.777669" springlength="-1000000 0.067718775">
+      <joint joint="T_J_L3-L4_3800002_rs" coef="1" />
+    </fixed>
+    <fixed name="T_J_L3-L4_3800002_rs_law2" stiffness="155.695053" springlength="-1000000 0.0837758041">
+      <joint joint="T_J_L3-L4_3800002_rs" coef="1" />
+    </fixed>
+    <fixed name="T_J_L3-L4_3800002_rs_law3" stiffness="-19.0647012" springlength="-1000000 0.0918043186">
+      <joint joint="T_J_L3-L4_3800002_rs" coef="1" />
+    </fixed>
+    <fixed name="T_J_L3-L4_3800002_rs_law4" stiffness="118.777669" springlength="-0.067718775 1000000">
+      <joint joint="T_J_L3-L4_3800002_rs" coef="1" />
+    </fixed>
+    <fixed name="T_J_L3-L4_3800002_rs_law5" stiffness="155.695053" springlength="-0.0837758041 1000000">
+      <joint joint="T_J_L3-L4_3800002_rs" coef="1" />
+    </fixed>
+    <fixed name="T_J_L3-L4_3800002_rs_law6" stiffness="-19.0647012" springlength="-0.0918043186 1000000">
+      <joint joint="T_J_L3-L4_3800002_rs" coef="1" />
+    </fixed>
+    <fixed name="T_J_L3-L4_3800002_rr_law0" stiffness="81.8511136" springlength="0 0">
+      <joint joint="T_J_L3-L4_3800002_rr" coef="1" />
+    </fixed>
+    <fixed name="T_J_L3-L4_3800002_rr_law1" stiffness="514.979924" springlength="-1000000 0.0305432619">
+      <joint joint="T_J_L3-L4_3800002_rr" coef="1" />
+    </fixed>
+    <fixed name="T_J_L3-L4_3800002_rr_law2" stiffness="-198.94368" springlength="-1000000 0.0347320521">
+      <joint joint="T_J_L3-L4_3800002_rr" coef="1" />
+    </fixed>
+    <fixed name="T_J_L3-L4_3800002_rr_law3" stiffness="175.070438" springlength="-1000000 0.0410152374">
+      <joint joint="T_J_L3-L4_3800002_rr" coef="1" />
+    </fixed>
+    <fixed name="T_J_L3-L4_3800002_rr_law4" stiffness="514.979924" springlength="-0.0305432619 1000000">
+      <joint joint="T_J_L3-L4_3800002_rr" coef="1" />
+    </fixed>
+    <fixed name="T_J_L3-L4_3800002_rr_law5" stiffness="-198.94368" springlength="-0.0347320521 1000000">
+      <joint joint="T_J_L3-L4_3800002_rr" coef="1" />
+    </fixed>
+    <fixed name="T_J_L3-L4_3800002_rr_law6" stiffness="175.070438" springlength="-0.0410152374 1000000">
+      <joint joint="T_J_L3-L4_3800002_rr" coef="1" />
+    </fixed>
+    <fixed name="T_J_L3-L4_3800002_tt_law0" stiffness="50466.9505" springlength="0 0">
+      <joint joint="T_J_L3-L4_3800002_tt" coef="1" />
+    </fixed>
+    <fixed name="T_J_L3-L4_3800002_tt_law1" stiffness="5208.21961" springlength="-1000000 0.00103004822">
+      <joint joint="T_J_L3-L4_3800002_tt" coef="1" />
+    </fixed>
+    <fixed name="T_J_L3-L4_3800002_tt_law2" stiffness="15829.0067" springlength="-1000000 0.00154507232">
+      <joint joint="T_J_L3-L4_3800002_tt" coef="1" />
+    </fixed>
+    <fixed name="T_J_L3-L4_3800002_tt_law3" stiffness="-9376.80991" springlength="-1000000 0.00206009643">
+      <joint joint="T_J_L3-L4_3800002_tt" coef="1" />
+    </fixed>
+    <fixed name="T_J_L3-L4_3800002_tt_law4" stiffness="5208.21961" springlength="-0.00103004822 1000000">
+      <joint joint="T_J_L3-L4_3800002_tt" coef="1" />
+    </fixed>
+    <fixed name="T_J_L3-L4_3800002_tt_law5" stiffness="15829.0067" springlength="-0.00154507232 1000000">
+      <joint joint="T_J_L3-L4_3800002_tt" coef="1" />
+    </fixed>
+    <fixed name="T_J_L3-L4_3800002_tt_law6" stiffness="-9376.80991" springlength="-0.00206009643 1000000">
+      <joint joint="T_J_L3-L4_3800002_tt" coef="1" />
+    </fixed>
+    <fixed name="T_J_L3-L4_3800002_ts_law0" stiffness="95187.8886" springlength="0 0">
+      <joint joint="T_J_L3-L4_3800002_ts" coef="1" />
+    </fixed>
+    <fixed name="T_J_L3-L4_3800002_ts_law1" stiffness="32330.904" springlength="-1000000 0.00151514994">
+      <joint joint="T_J_L3-L4_3800002_ts" coef="1" />
+    </fixed>
+    <fixed name="T_J_L3-L4_3800002_ts_law2" stiffness="-29953.5063" springlength="-1000000 0.00454544982">
+      <joint joint="T_J_L3-L4_3800002_ts" coef="1" />
+    </fixed>
+    <fixed name="T_J_L3-L4_3800002_ts_law3" stiffness="-337.030934" springlength="-1000000 0.00606059976">
+      <joint joint="T_J_L3-L4_3800002_ts" coef="1" />
+    </fixed>
+    <fixed name="T_J_L3-L4_3800002_ts_law4" stiffness="54075.0366" springlength="0 1000000">
+      <joint joint="T_J_L3-L4_3800002_ts" coef="1" />
+    </fixed>
+    <fixed name="T_J_L3-L4_3800002_ts_law5" stiffness="80536.4754" springlength="-0.00124029454 1000000">
+      <joint joint="T_J_L3-L4_3800002_ts" coef="1" />
+    </fixed>
+    <fixed name="T_J_L3-L4_3800002_ts_law6" stiffness="99003.7422" springlength="-0.00248058909 1000000">
+      <joint joint="T_J_L3-L4_3800002_ts" coef="1" />
+    </fixed>
+    <fixed name="T_J_L3-L4_3800002_ts_law7" stiffness="-27628.7687" springlength="-0.00496117817 1000000">
+      <joint joint="T_J_L3-L4_3800002_ts" coef="1" />
+    </fixed>
+    <fixed name="T_J_L3-L4_3800002_tr_law0" stiffness="486194.219" springlength="0 0">
+      <joint joint="T_J_L3-L4_3800002_tr" coef="1" />
+    </fixed>
+    <fixed name="T_J_L3-L4_3800002_tr_law1" stiffness="-294869.148" springlength="-1000000 0.000197733306">
+      <joint joint="T_J_L3-L4_3800002_tr" coef="1" />
+    </fixed>
+    <fixed name="T_J_L3-L4_3800002_tr_law2" stiffness="131268.491" springlength="-1000000 0.000395466613">
+      <joint joint="T_J_L3-L4_3800002_tr" coef="1" />
+    </fixed>
+    <fixed name="T_J_L3-L4_3800002_tr_law3" stiffness="813563.762" springlength="0 1000000">
+      <joint joint="T_J_L3-L4_3800002_tr" coef="1" />
+    </fixed>
+    <fixed name="T_J_L3-L4_3800002_tr_law4" stiffness="189490.215" springlength="-0.000258646685 1000000">
+      <joint joint="T_J_L3-L4_3800002_tr" coef="1" />
+    </fixed>
+    <fixed name="T_J_L3-L4_3800002_tr_law5" stiffness="594341.241" springlength="-0.00051729337 1000000">
+      <joint joint="T_J_L3-L4_3800002_tr" coef="1" />
+    </fixed>
+    <fixed name="T_J_L3-L4_3800002_tr_law6" stiffness="381488.452" springlength="-0.000775940055 1000000">
+      <joint joint="T_J_L3-L4_3800002_tr" coef="1" />
+    </fixed>
+    <fixed name="T_J_L3-L4_3800002_tr_law7" stiffness="-449728.433" springlength="-0.00103458674 1000000">
+      <joint joint="T_J_L3-L4_3800002_tr" coef="1" />
+    </fixed>
+    <fixed name="T_J_L4-L5_3800001_rt_law0" stiffness="20.8499925" springlength="0 0">
+      <joint joint="T_J_L4-L5_3800001_rt" coef="1" />
+    </fixed>
+    <fixed name="T_J_L4-L5_3800001_rt_law1" stiffness="111.779127" springlength="-1000000 0.11990412">
+      <joint joint="T_J_L4-L5_3800001_rt" coef="1" />
+    </fixed>
+    <fixed name="T_J_L4-L5_3800001_rt_law2" stiffness="69.1165829" springlength="-1000000 0.138753676">
+      <joint joint="T_J_L4-L5_3800001_rt" coef="1" />
+    </fixed>
+    <fixed name="T_J_L4-L5_3800001_rt_law3" stiffness="395.085335" springlength="-1000000 0.151145513">
+      <joint joint="T_J_L4-L5_3800001_rt" coef="1" />
+    </fixed>
+    <fixed name="T_J_L4-L5_3800001_rt_law4" stiffness="11.1230987" springlength="0 1000000">
+      <joint joint="T_J_L4-L5_3800001_rt" coef="1" />
+    </fixed>
+    <fixed name="T_J_L4-L5_3800001_rt_law5" stiffness="172.654693" springlength="-0.0781907505 1000000">
+      <joint joint="T_J_L4-L5_3800001_rt" coef="1" />
+    </fixed>
+    <fixed name="T_J_L4-L5_3800001_rt_law6" stiffness="106.762322" springlength="-0.0904080552 1000000">
+      <joint joint="T_J_L4-L5_3800001_rt" coef="1" />
+    </fixed>
+    <fixed name="T_J_L4-L5_3800001_rt_law7" stiffness="583.856453" springlength="-0.0984365698 1000000">
+      <joint joint="T_J_L4-L5_3800001_rt" coef="1" />
+    </fixed>
+    <fixed name="T_J_L4-L5_3800001_rs_law0" stiffness="35.8098622" springlength="0 0">
+      <joint joint="T_J_L4-L5_3800001_rs" coef="1" />
+    </fixed>
+    <fixed name="T_J_L4-L5_3800001_rs_law1" stiffness="163.133817" springlength="-1000000 0.0698131701">
+      <joint joint="T_J_L4-L5_3800001_rs" coef="1" />
+    </fixed>
+    <fixed name="T_J_L4-L5_3800001_rs_law2" stiffness="198.943679" springlength="-1000000 0.0823795407">
+      <joint joint="T_J_L4-L5_3800001_rs" coef="1" />
+    </fixed>
+    <fixed name="T_J_L4-L5_3800001_rs_law3" stiffness="-166.855988" springlength="-1000000 0.088662726">
+      <joint joint="T_J_L4-L5_3800001_rs" coef="1" />
+    </fixed>
+    <fixed name="T_J_L4-L5_3800001_rs_law4" stiffness="163.133817" springlength="-0.0698131701 1000000">
+      <joint joint="T_J_L4-L5_3800001_rs" coef="1" />
+    </fixed>
+    <fixed name="T_J_L4-L5_3800001_rs_law5" stiffness="198.943679" springlength="-0.0823795407 1000000">
+      <joint joint="T_J_L4-L5_3800001_rs" coef="1" />
+    </fixed>
+    <fixed name="T_J_L4-L5_3800001_rs_law6" stiffness="-166.855988" springlength="-0.088662726 1000000">
+      <joint joint="T_J_L4-L5_3800001_rs" coef="1" />
+    </fixed>
+    <fixed name="T_J_L4-L5_3800001_rr_law0" stiffness="115.515685" springlength="0 0">
+      <joint joint="T_J_L4-L5_3800001_rr" coef="1" />
+    </fixed>
+    <fixed name="T_J_L4-L5_3800001_rr_law1" stiffness="233.848824" springlength="-1000000 0.0216420827">
+      <joint joint="T_J_L4-L5_3800001_rr" coef="1" />
+    </fixed>
+    <fixed name="T_J_L4-L5_3800001_rr_law2" stiffness="48.5228487" springlength="-1000000 0.0287979327">
+      <joint joint="T_J_L4-L5_3800001_rr" coef="1" />
+    </fixed>
+    <fixed name="T_J_L4-L5_3800001_rr_law3" stiffness="356.00448" springlength="-1000000 0.035081118">
+      <joint joint="T_J_L4-L5_3800001_rr" coef="1" />
+    </fixed>
+    <fixed name="T_J_L4-L5_3800001_rr_law4" stiffness="233.848824" springlength="-0.0216420827 1000000">
+      <joint joint="T_J_L4-L5_3800001_rr" coef="1" />
+    </fixed>
+    <fixed name="T_J_L4-L5_3800001_rr_law5" stiffness="48.5228487" springlength="-0.0287979327 1000000">
+      <joint joint="T_J_L4-L5_3800001_rr" coef="1" />
+    </fixed>
+    <fixed name="T_J_L4-L5_3800001_rr_law6" stiffness="356.00448" springlength="-0.035081118 1000000">
+      <joint joint="T_J_L4-L5_3800001_rr" coef="1" />
+    </fixed>
+    <fixed name="T_J_L4-L5_3800001_tt_law0" stiffness="50466.9505" springlength="0 0">
+      <joint joint="T_J_L4-L5_3800001_tt" coef="1" />
+    </fixed>
+    <fixed name="T_J_L4-L5_3800001_tt_law1" stiffness="5208.21961" springlength="-1000000 0.00103004822">
+      <joint joint="T_J_L4-L5_3800001_tt" coef="1" />
+    </fixed>
+    <fixed name="T_J_L4-L5_3800001_tt_law2" stiffness="15829.0067" springlength="-1000000 0.00154507232">
+      <joint joint="T_J_L4-L5_3800001_tt" coef="1" />
+    </fixed>
+    <fixed name="T_J_L4-L5_3800001_tt_law3" stiffness="-9376.80991" springlength="-1000000 0.00206009643">
+      <joint joint="T_J_L4-L5_3800001_tt" coef="1" />
+    </fixed>
+    <fixed name="T_J_L4-L5_3800001_tt_law4" stiffness="5208.21961" springlength="-0.00103004822 1000000">
+      <joint joint="T_J_L4-L5_3800001_tt" coef="1" />
+    </fixed>
+    <fixed name="T_J_L4-L5_3800001_tt_law5" stiffness="15829.0067" springlength="-0.00154507232 1000000">
+      <joint joint="T_J_L4-L5_3800001_tt" coef="1" />
+    </fixed>
+    <fixed name="T_J_L4-L5_3800001_tt_law6" stiffness="-9376.80991" springlength="-0.00206009643 1000000">
+      <joint joint="T_J_L4-L5_3800001_tt" coef="1" />
+    </fixed>
+    <fixed name="T_J_L4-L5_3800001_ts_law0" stiffness="95187.8886" springlength="0 0">
+      <joint joint="T_J_L4-L5_3800001_ts" coef="1" />
+    </fixed>
+    <fixed name="T_J_L4-L5_3800001_ts_law1" stiffness="32330.904" springlength="-1000000 0.00151514994">
+      <joint joint="T_J_L4-L5_3800001_ts" coef="1" />
+    </fixed>
+    <fixed name="T_J_L4-L5_3800001_ts_law2" stiffness="-29953.5063" springlength="-1000000 0.00454544982">
+      <joint joint="T_J_L4-L5_3800001_ts" coef="1" />
+    </fixed>
+    <fixed name="T_J_L4-L5_3800001_ts_law3" stiffness="-337.030934" springlength="-1000000 0.00606059976">
+      <joint joint="T_J_L4-L5_3800001_ts" coef="1" />
+    </fixed>
+    <fixed name="T_J_L4-L5_3800001_ts_law4" stiffness="54075.0366" springlength="0 1000000">
+      <joint joint="T_J_L4-L5_3800001_ts" coef="1" />
+    </fixed>
+    <fixed name="T_J_L4-L5_3800001_ts_law5" stiffness="80536.4754" springlength="-0.00124029454 1000000">
+      <joint joint="T_J_L4-L5_3800001_ts" coef="1" />
+    </fixed>
+    <fixed name="T_J_L4-L5_3800001_ts_law6" stiffness="99003.7422" springlength="-0.00248058909 1000000">
+      <joint joint="T_J_L4-L5_3800001_ts" coef="1" />
+    </fixed>
+    <fixed name="T_J_L4-L5_3800001_ts_law7" stiffness="-27628.7687" springlength="-0.00496117817 1000000">
+      <joint joint="T_J_L4-L5_3800001_ts" coef="1" />
+    </fixed>
+    <fixed name="T_J_L4-L5_3800001_tr_law0" stiffness="486194.219" springlength="0 0">
+      <joint joint="T_J_L4-L5_3800001_tr" coef="1" />
+    </fixed>
+    <fixed name="T_J_L4-L5_3800001_tr_law1" stiffness="-294869.148" springlength="-1000000 0.000197733306">
+      <joint joint="T_J_L4-L5_3800001_tr" coef="1" />
+    </fixed>
+    <fixed name="T_J_L4-L5_3800001_tr_law2" stiffness="131268.491" springlength="-1000000 0.000395466613">
+      <joint joint="T_J_L4-L5_3800001_tr" coef="1" />
+    </fixed>
+    <fixed name="T_J_L4-L5_3800001_tr_law3" stiffness="813563.762" springlength="0 1000000">
+      <joint joint="T_J_L4-L5_3800001_tr" coef="1" />
+    </fixed>
+    <fixed name="T_J_L4-L5_3800001_tr_law4" stiffness="189490.215" springlength="-0.000258646685 1000000">
+      <joint joint="T_J_L4-L5_3800001_tr" coef="1" />
+    </fixed>
+    <fixed name="T_J_L4-L5_3800001_tr_law5" stiffness="594341.241" springlength="-0.00051729337 1000000">
+      <joint joint="T_J_L4-L5_3800001_tr" coef="1" />
+    </fixed>
+    <fixed name="T_J_L4-L5_3800001_tr_law6" stiffness="381488.452" springlength="-0.000775940055 1000000">
+      <joint joint="T_J_L4-L5_3800001_tr" coef="1" />
+    </fixed>
+    <fixed name="T_J_L4-L5_3800001_tr_law7" stiffness="-449728.433" springlength="-0.00103458674 1000000">
+      <joint joint="T_J_L4-L5_3800001_tr" coef="1" />
+    </fixed>
+    <fixed name="P_J_L5-S1_4800001_rt_law0" stiffness="18.8225294" springlength="0 0">
+      <joint joint="P_J_L5-S1_4800001_rt" coef="1" />
+    </fixed>
+    <fixed name="P_J_L5-S1_4800001_rt_law1" stiffness="109.069836" springlength="-1000000 0.132819556">
+      <joint joint="P_J_L5-S1_4800001_rt" coef="1" />
+    </fixed>
+    <fixed name="P_J_L5-S1_4800001_rt_law2" stiffness="123.404914" springlength="-1000000 0.152367244">
+      <joint joint="P_J_L5-S1_4800001_rt" coef="1" />
+    </fixed>
+    <fixed name="P_J_L5-S1_4800001_rt_law3" stiffness="-46.6694961" springlength="-1000000 0.16231562">
+      <joint joint="P_J_L5-S1_4800001_rt" coef="1" />
+    </fixed>
+    <fixed name="P_J_L5-S1_4800001_rt_law4" stiffness="5.33252099" springlength="0 1000000">
+      <joint joint="P_J_L5-S1_4800001_rt" coef="1" />
+    </fixed>
+    <fixed name="P_J_L5-S1_4800001_rt_law5" stiffness="138.61705" springlength="-0.103498025 1000000">
+      <joint joint="P_J_L5-S1_4800001_rt" coef="1" />
+    </fixed>
+    <fixed name="P_J_L5-S1_4800001_rt_law6" stiffness="162.772102" springlength="-0.118856922 1000000">
+      <joint joint="P_J_L5-S1_4800001_rt" coef="1" />
+    </fixed>
+    <fixed name="P_J_L5-S1_4800001_rt_law7" stiffness="-65.1088411" springlength="-0.126536371 1000000">
+      <joint joint="P_J_L5-S1_4800001_rt" coef="1" />
+    </fixed>
+    <fixed name="P_J_L5-S1_4800001_rs_law0" stiffness="35.8098622" springlength="0 0">
+      <joint joint="P_J_L5-S1_4800001_rs" coef="1" />
+    </fixed>
+    <fixed name="P_J_L5-S1_4800001_rs_law1" stiffness="195.221507" springlength="-1000000 0.0698131701">
+      <joint joint="P_J_L5-S1_4800001_rs" coef="1" />
+    </fixed>
+    <fixed name="P_J_L5-S1_4800001_rs_law2" stiffness="319.889587" springlength="-1000000 0.0914552528">
+      <joint joint="P_J_L5-S1_4800001_rs" coef="1" />
+    </fixed>
+    <fixed name="P_J_L5-S1_4800001_rs_law3" stiffness="195.221507" springlength="-0.0698131701 1000000">
+      <joint joint="P_J_L5-S1_4800001_rs" coef="1" />
+    </fixed>
+    <fixed name="P_J_L5-S1_4800001_rs_law4" stiffness="319.889587" springlength="-0.0914552528 1000000">
+      <joint joint="P_J_L5-S1_4800001_rs" coef="1" />
+    </fixed>
+    <fixed name="P_J_L5-S1_4800001_rr_law0" stiffness="133.868644" springlength="0 0">
+      <joint joint="P_J_L5-S1_4800001_rr" coef="1" />
+    </fixed>
+    <fixed name="P_J_L5-S1_4800001_rr_law1" stiffness="417.052314" springlength="-1000000 0.018675023">
+      <joint joint="P_J_L5-S1_4800001_rr" coef="1" />
+    </fixed>
+    <fixed name="P_J_L5-S1_4800001_rr_law2" stiffness="1495.35688" springlength="-1000000 0.023212879">
+      <joint joint="P_J_L5-S1_4800001_rr" coef="1" />
+    </fixed>
+    <fixed name="P_J_L5-S1_4800001_rr_law3" stiffness="417.052314" springlength="-0.018675023 1000000">
+      <joint joint="P_J_L5-S1_4800001_rr" coef="1" />
+    </fixed>
+    <fixed name="P_J_L5-S1_4800001_rr_law4" stiffness="3541.63471" springlength="-0.023212879 1000000">
+      <joint joint="P_J_L5-S1_4800001_rr" coef="1" />
+    </fixed>
+    <fixed name="P_J_L5-S1_4800001_tt_law0" stiffness="50466.9505" springlength="0 0">
+      <joint joint="P_J_L5-S1_4800001_tt" coef="1" />
+    </fixed>
+    <fixed name="P_J_L5-S1_4800001_tt_law1" stiffness="5208.21961" springlength="-1000000 0.00103004822">
+      <joint joint="P_J_L5-S1_4800001_tt" coef="1" />
+    </fixed>
+    <fixed name="P_J_L5-S1_4800001_tt_law2" stiffness="15829.0067" springlength="-1000000 0.00154507232">
+      <joint joint="P_J_L5-S1_4800001_tt" coef="1" />
+    </fixed>
+    <fixed name="P_J_L5-S1_4800001_tt_law3" stiffness="-9376.80991" springlength="-1000000 0.00206009643">
+      <joint joint="P_J_L5-S1_4800001_tt" coef="1" />
+    </fixed>
+    <fixed name="P_J_L5-S1_4800001_tt_law4" stiffness="5208.21961" springlength="-0.00103004822 1000000">
+      <joint joint="P_J_L5-S1_4800001_tt" coef="1" />
+    </fixed>
+    <fixed name="P_J_L5-S1_4800001_tt_law5" stiffness="15829.0067" springlength="-0.00154507232 1000000">
+      <joint joint="P_J_L5-S1_4800001_tt" coef="1" />
+    </fixed>
+    <fixed name="P_J_L5-S1_4800001_tt_law6" stiffness="-9376.80991" springlength="-0.00206009643 1000000">
+      <joint joint="P_J_L5-S1_4800001_tt" coef="1" />
+    </fixed>
+    <fixed name="P_J_L5-S1_4800001_ts_law0" stiffness="95187.8886" springlength="0 0">
+      <joint joint="P_J_L5-S1_4800001_ts" coef="1" />
+    </fixed>
+    <fixed name="P_J_L5-S1_4800001_ts_law1" stiffness="32330.904" springlength="-1000000 0.00151514994">
+      <joint joint="P_J_L5-S1_4800001_ts" coef="1" />
+    </fixed>
+    <fixed name="P_J_L5-S1_4800001_ts_law2" stiffness="-29953.5063" springlength="-1000000 0.00454544982">
+      <joint joint="P_J_L5-S1_4800001_ts" coef="1" />
+    </fixed>
+    <fixed name="P_J_L5-S1_4800001_ts_law3" stiffness="-337.030934" springlength="-1000000 0.00606059976">
+      <joint joint="P_J_L5-S1_4800001_ts" coef="1" />
+    </fixed>
+    <fixed name="P_J_L5-S1_4800001_ts_law4" stiffness="54075.0366" springlength="0 1000000">
+      <joint joint="P_J_L5-S1_4800001_ts" coef="1" />
+    </fixed>
+    <fixed name="P_J_L5-S1_4800001_ts_law5" stiffness="80536.4754" springlength="-0.00124029454 1000000">
+      <joint joint="P_J_L5-S1_4800001_ts" coef="1" />
+    </fixed>
+    <fixed name="P_J_L5-S1_4800001_ts_law6" stiffness="99003.7422" springlength="-0.00248058909 1000000">
+      <joint joint="P_J_L5-S1_4800001_ts" coef="1" />
+    </fixed>
+    <fixed name="P_J_L5-S1_4800001_ts_law7" stiffness="-27628.7687" springlength="-0.00496117817 1000000">
+      <joint joint="P_J_L5-S1_4800001_ts" coef="1" />
+    </fixed>
+    <fixed name="P_J_L5-S1_4800001_tr_law0" stiffness="486194.219" springlength="0 0">
+      <joint joint="P_J_L5-S1_4800001_tr" coef="1" />
+    </fixed>
+    <fixed name="P_J_L5-S1_4800001_tr_law1" stiffness="-294869.148" springlength="-1000000 0.000197733306">
+      <joint joint="P_J_L5-S1_4800001_tr" coef="1" />
+    </fixed>
+    <fixed name="P_J_L5-S1_4800001_tr_law2" stiffness="131268.491" springlength="-1000000 0.000395466613">
+      <joint joint="P_J_L5-S1_4800001_tr" coef="1" />
+    </fixed>
+    <fixed name="P_J_L5-S1_4800001_tr_law3" stiffness="813563.762" springlength="0 1000000">
+      <joint joint="P_J_L5-S1_4800001_tr" coef="1" />
+    </fixed>
+    <fixed name="P_J_L5-S1_4800001_tr_law4" stiffness="189490.215" springlength="-0.000258646685 1000000">
+      <joint joint="P_J_L5-S1_4800001_tr" coef="1" />
+    </fixed>
+    <fixed name="P_J_L5-S1_4800001_tr_law5" stiffness="594341.241" springlength="-0.00051729337 1000000">
+      <joint joint="P_J_L5-S1_4800001_tr" coef="1" />
+    </fixed>
+    <fixed name="P_J_L5-S1_4800001_tr_law6" stiffness="381488.452" springlength="-0.000775940055 1000000">
+      <joint joint="P_J_L5-S1_4800001_tr" coef="1" />
+    </fixed>
+    <fixed name="P_J_L5-S1_4800001_tr_law7" stiffness="-449728.433" springlength="-0.00103458674 1000000">
+      <joint joint="P_J_L5-S1_4800001_tr" coef="1" />
+    </fixed>
+    <fixed name="Hip_L_9900001_x_law0" stiffness="100" springlength="0 0">
+      <joint joint="Hip_L_9900001_x" coef="1" />
+    </fixed>
+    <fixed name="Hip_L_9900001_x_law1" stiffness="-100" springlength="-1000000 0.01">
+      <joint joint="Hip_L_9900001_x" coef="1" />
+    </fixed>
+    <fixed name="Hip_L_9900001_x_law2" stiffness="-100" springlength="-0.01 1000000">
+      <joint joint="Hip_L_9900001_x" coef="1" />
+    </fixed>
+    <fixed name="Hip_L_9900001_y_law0" stiffness="100" springlength="0 0">
+      <joint joint="Hip_L_9900001_y" coef="1" />
+    </fixed>
+    <fixed name="Hip_L_9900001_y_law1" stiffness="-100" springlength="-1000000 0.01">
+      <joint joint="Hip_L_9900001_y" coef="1" />
+    </fixed>
+    <fixed name="Hip_L_9900001_y_law2" stiffness="-100" springlength="-0.01 1000000">
+      <joint joint="Hip_L_9900001_y" coef="1" />
+    </fixed>
+    <fixed name="Hip_L_9900001_z_law0" stiffness="100" springlength="0 0">
+      <joint joint="Hip_L_9900001_z" coef="1" />
+    </fixed>
+    <fixed name="Hip_L_9900001_z_law1" stiffness="-100" springlength="-1000000 0.01">
+      <joint joint="Hip_L_9900001_z" coef="1" />
+    </fixed>
+    <fixed name="Hip_L_9900001_z_law2" stiffness="-100" springlength="-0.01 1000000">
+      <joint joint="Hip_L_9900001_z" coef="1" />
+    </fixed>
+    <fixed name="Knee_L_9900002_law0" stiffness="100" springlength="0 0">
+      <joint joint="Knee_L_9900002" coef="1" />
+    </fixed>
+    <fixed name="Knee_L_9900002_law1" stiffness="-100" springlength="-1000000 0.01">
+      <joint joint="Knee_L_9900002" coef="1" />
+    </fixed>
+    <fixed name="Knee_L_9900002_law2" stiffness="-100" springlength="-0.01 1000000">
+      <joint joint="Knee_L_9900002" coef="1" />
+    </fixed>
+    <fixed name="Hip_R_8900001_x_law0" stiffness="100" springlength="0 0">
+      <joint joint="Hip_R_8900001_x" coef="1" />
+    </fixed>
+    <fixed name="Hip_R_8900001_x_law1" stiffness="-100" springlength="-1000000 0.01">
+      <joint joint="Hip_R_8900001_x" coef="1" />
+    </fixed>
+    <fixed name="Hip_R_8900001_x_law2" stiffness="-100" springlength="-0.01 1000000">
+      <joint joint="Hip_R_8900001_x" coef="1" />
+    </fixed>
+    <fixed name="Hip_R_8900001_y_law0" stiffness="100" springlength="0 0">
+      <joint joint="Hip_R_8900001_y" coef="1" />
+    </fixed>
+    <fixed name="Hip_R_8900001_y_law1" stiffness="-100" springlength="-1000000 0.01">
+      <joint joint="Hip_R_8900001_y" coef="1" />
+    </fixed>
+    <fixed name="Hip_R_8900001_y_law2" stiffness="-100" springlength="-0.01 1000000">
+      <joint joint="Hip_R_8900001_y" coef="1" />
+    </fixed>
+    <fixed name="Hip_R_8900001_z_law0" stiffness="100" springlength="0 0">
+      <joint joint="Hip_R_8900001_z" coef="1" />
+    </fixed>
+    <fixed name="Hip_R_8900001_z_law1" stiffness="-100" springlength="-1000000 0.01">
+      <joint joint="Hip_R_8900001_z" coef="1" />
+    </fixed>
+    <fixed name="Hip_R_8900001_z_law2" stiffness="-100" springlength="-0.01 1000000">
+      <joint joint="Hip_R_8900001_z" coef="1" />
+    </fixed>
+    <fixed name="Knee_R_8900002_law0" stiffness="100" springlength="0 0">
+      <joint joint="Knee_R_8900002" coef="1" />
+    </fixed>
+    <fixed name="Knee_R_8900002_law1" stiffness="-100" springlength="-1000000 0.01">
+      <joint joint="Knee_R_8900002" coef="1" />
+    </fixed>
+    <fixed name="Knee_R_8900002_law2" stiffness="-100" springlength="-0.01 1000000">
+      <joint joint="Knee_R_8900002" coef="1" />
+    </fixed>
   </tendon>
   <equality>
-    <connect name="Sternoclavicular_R_6900001" body1="T_Sternum" body2="RUX_Clavicle" anchor="0 -0.0403916 0" />
+    <connect name="Sternoclavicular_R_6900001" body1="T_Sternum" body2="RUX_Clavicle" anchor="0 -0.0403916 0" solref="0.001 1" />
     <connect name="bridge_3003001_T_Rib1_L_T_Sternum" body1="T_Rib1_L" body2="T_Sternum" anchor="0.063803075 0.011275875 -0.0155187833" solref="-11726.8252 -216.580934" solimp="0.9 0.9 0.001 0.5 2" />
     <connect name="bridge_3003002_T_Rib1_R_T_Sternum" body1="T_Rib1_R" body2="T_Sternum" anchor="0.063803075 -0.011275875 -0.0155187833" solref="-12026.8102 -219.333629" solimp="0.9 0.9 0.001 0.5 2" />
     <connect name="bridge_3003003_T_Rib2_L_T_Sternum" body1="T_Rib2_L" body2="T_Sternum" anchor="0.0761768333 0.01714035 -0.0159876583" solref="-17753.8859 -266.487417" solimp="0.9 0.9 0.001 0.5 2" />

@@ -84,10 +84,27 @@ def quat_from_matrix(R: np.ndarray) -> np.ndarray:
     return q
 
 
+def world_slider_nodes(model: mujoco.MjModel) -> list[tuple[int, np.ndarray]]:
+    """Bodies on three world-axis slides, children of the world: the free grid nodes of the
+    occupant's interpolated flex soft tissue (the converter puts them there; the pinned nodes are
+    the bones). Each as (body id, qpos addresses of its x, y, z slides)."""
+    out = []
+    for b in range(1, model.nbody):
+        if model.body_parentid[b] != 0 or model.body_jntnum[b] != 3:
+            continue
+        joints = range(model.body_jntadr[b], model.body_jntadr[b] + 3)
+        if all(model.jnt_type[j] == mujoco.mjtJoint.mjJNT_SLIDE for j in joints):
+            axes = np.array([model.jnt_axis[j] for j in joints])
+            if np.allclose(axes, np.eye(3)) and np.allclose(model.body_quat[b], [1, 0, 0, 0]):
+                out.append((b, np.array([model.jnt_qposadr[j] for j in joints])))
+    return out
+
+
 def place_root(model: mujoco.MjModel, qpos: np.ndarray, pivot: np.ndarray, R: np.ndarray,
                offset: np.ndarray) -> None:
     """Rotate the whole occupant by R about ``pivot`` (world) and shift it by ``offset``, by
-    moving its free root joint (the posture of the joints is unchanged)."""
+    moving its free root joint (the posture of the joints is unchanged) and the flex nodes that
+    slide along world axes (:func:`world_slider_nodes`) with it."""
     j = next(i for i in range(model.njnt) if model.jnt_type[i] == mujoco.mjtJoint.mjJNT_FREE)
     adr = model.jnt_qposadr[j]
     pos, quat = qpos[adr:adr + 3].copy(), qpos[adr + 3:adr + 7].copy()
@@ -96,6 +113,9 @@ def place_root(model: mujoco.MjModel, qpos: np.ndarray, pivot: np.ndarray, R: np
     out = np.zeros(4)
     mujoco.mju_mulQuat(out, qR, quat)
     qpos[adr + 3:adr + 7] = out
+    for b, slides in world_slider_nodes(model):
+        at = model.body_pos[b] + qpos[slides]
+        qpos[slides] = R @ (at - pivot) + pivot + offset - model.body_pos[b]
 
 
 def occupant_geoms(model: mujoco.MjModel) -> np.ndarray:
@@ -176,14 +196,17 @@ def occupant_flexes(model: mujoco.MjModel) -> np.ndarray:
 
 def flex_bone(model: mujoco.MjModel, flex: int) -> int:
     """The body a flex piece is pinned to. Its node bodies (``--soft-tissue flex`` of the
-    converter) are that body itself (pinned nodes) and the free nodes' bodies, children of it."""
+    converter) are that body itself (pinned nodes) and the free nodes' bodies: bodies on three
+    slides, children of the bone (full dofs) or of the world (interpolated flexes)."""
     nodes = model.flex_nodebodyid[model.flex_nodeadr[flex]:model.flex_nodeadr[flex] + model.flex_nodenum[flex]]
-    unique = set(nodes.tolist())
-    if len(unique) == 1:
-        return int(nodes[0])
-    for b in nodes:
-        if model.body_parentid[b] in unique:
-            return int(model.body_parentid[b])
+
+    def slider(b: int) -> bool:
+        return model.body_jntnum[b] == 3 and all(model.jnt_type[model.body_jntadr[b] + k] == mujoco.mjtJoint.mjJNT_SLIDE
+                                                 for k in range(3))
+
+    pinned = [int(b) for b in nodes if not slider(b)]
+    if pinned:
+        return pinned[0]
     return int(model.body_parentid[nodes[0]])  # no pinned node: all nodes hang from the bone
 
 

@@ -103,19 +103,30 @@ def flexion_joints(model: mujoco.MjModel, prefixes) -> list[int]:
 
 
 def adjust_cervical_posture(model: mujoco.MjModel, qpos: np.ndarray, head_site: int, t1_site: int,
-                            head_body: int, head_dx: float, t1_dx: float, tol: float = 1e-5):
-    """Flex the upper thoracic and cervical joints so that the head CG moves ``head_dx`` and
-    T1 ``t1_dx`` along world X with the head pitch unchanged (Newton, finite differences).
+                            head_body: int, head_dx: float, t1_dx: float, tol: float = 1e-5,
+                            pelvis_body: int | None = None):
+    """Flex the thoracolumbar and cervical joints so that the head CG moves ``head_dx`` and
+    T1 ``t1_dx`` along world X with the head pitch unchanged (Newton, finite differences), the
+    pelvis (``pelvis_body``, on the seat) where it was: the occupant is moved back onto it, so the
+    result does not depend on which body is the tree's root.
 
     Returns (new qpos, {joint id: angle change}, achieved (head dx, t1 dx, pitch change))."""
     groups = [flexion_joints(model, g) for g in (THORACOLUMBAR, LOWER_CERVICAL, UPPER_CERVICAL)]
     data = mujoco.MjData(model)
+    data.qpos[:] = qpos
+    mujoco.mj_kinematics(model, data)
+    held = pelvis_body if pelvis_body is not None else model.body_rootid[head_body]
+    x_held, R_held = data.xpos[held].copy(), data.xmat[held].reshape(3, 3).copy()
 
     def pose(p):
         q = qpos.copy()
         for angle, js in zip(p, groups):
             for j in js:
                 q[model.jnt_qposadr[j]] += angle
+        data.qpos[:] = q
+        mujoco.mj_kinematics(model, data)
+        x, R = data.xpos[held].copy(), data.xmat[held].reshape(3, 3)
+        place_root(model, q, x, R_held @ R.T, x_held - x)  # the pelvis back where it sat
         data.qpos[:] = q
         mujoco.mj_kinematics(model, data)
         return q, data.site_xpos[head_site].copy(), data.site_xpos[t1_site].copy(), data.xmat[head_body].reshape(3, 3).copy()
@@ -174,7 +185,8 @@ class Scene(loadcase.TranslatingBuckScene):
         self.posture_changes, self.posture_achieved = {}, (0.0, 0.0, 0.0)
         if head_dx or t1_dx:
             qpos, self.posture_changes, self.posture_achieved = adjust_cervical_posture(
-                probe, qpos, head_site, t1_site, head_body, head_dx, t1_dx)
+                probe, qpos, head_site, t1_site, head_body, head_dx, t1_dx,
+                pelvis_body=int(probe.site_bodyid[probe.site(self.sites["h_point"]).id]))
         data.qpos[:] = qpos
         mujoco.mj_forward(probe, data)
         verts, owners = occupant_surface(probe, data)

@@ -45,7 +45,7 @@ import mujoco
 import numpy as np
 
 from . import belts, loadcase
-from .common import (TaskError, drive_dof, file_hash, head_chest_contact, place_root,
+from .common import (TaskError, drive_dof, file_hash, head_chest_contact, place_root, world_slider_nodes,
                      relative_rotation, release_overlapping_head_chest, rotation_y, scale_joint_laws, site_name,
                      occupant_surface)
 
@@ -184,8 +184,11 @@ class Scene(loadcase.Scene):
         self.buck_qadr = m.jnt_qposadr[m.joint("buck_roll").id]
         self.buck_inertia = float(m.dof_armature[self.buck_dof] + 50.0)
         root = next(i for i in range(m.njnt) if m.jnt_type[i] == mujoco.mjtJoint.mjJNT_FREE)
-        self.occupant_dofs = np.array([i for i in range(m.nv) if m.body_rootid[m.dof_bodyid[i]]
-                                       == m.body_rootid[m.jnt_bodyid[root]]])
+        self.root_dofs = np.arange(m.jnt_dofadr[root], m.jnt_dofadr[root] + 6)
+        # the occupant's tree, and the free nodes of its flex soft tissue (on world sliders)
+        node_dofs = [m.body_dofadr[b] + k for b, _ in world_slider_nodes(m) for k in range(3)]
+        self.occupant_dofs = np.union1d([i for i in range(m.nv) if m.body_rootid[m.dof_bodyid[i]]
+                                         == m.body_rootid[m.jnt_bodyid[root]]], node_dofs).astype(int)
         self.probe_joint = m.joint("probe_sphere").id if cfg.probe_sphere is not None else None
         self.bind_restraints(m)
         self.bind_landmarks(m)
@@ -212,7 +215,7 @@ class Scene(loadcase.Scene):
     def run_settling(self, m, d) -> None:
         m.opt.gravity[:] = [0, 0, -loadcase.GRAVITY]
         self._hold(m, d)
-        held = np.setdiff1d(self.occupant_dofs, self.occupant_dofs[:6])
+        held = np.setdiff1d(self.occupant_dofs, self.root_dofs)
         loadcase.settle(m, d, self.cfg.settle_ms * 1e-3, self.cfg.settle_damping, held_dofs=held,
                         each_step=self._hold)
 

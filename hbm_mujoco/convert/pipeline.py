@@ -32,7 +32,7 @@ from .report import APPROXIMATED, IGNORED, MAPPED, Report
 from .spec import Landmark, OccupantSpec
 from .surfaces import convex_hull, shell_triangles, solid_boundary, surface
 from .bridges import bridge_closures
-from .tree import build_tree, pick_root
+from .tree import build_tree, factorisation_cost, pick_root
 from .units import unit_system
 
 # Keyword families that the MuJoCo model does not need, and why.
@@ -131,7 +131,11 @@ def occupant_spec(deck: Deck, *, name: str, units_name: str = "mm-ms-kg-kN", roo
 
     conns = deck_joints(deck, mesh, owner, units, report) + discrete_beam_joints(deck, mesh, owner, units, report)
     apply_joint_stiffness(deck, mesh, conns, part_body, units, report)
-    root_index = pick_root(bodies, root)
+    root_index = pick_root(bodies, root, conns, flex_bones=frozenset(f.body for f in flexes))
+    nonzeros, cost = factorisation_cost(len(bodies), conns, root_index)
+    why = "as asked" if root else "the pelvis, or with lumped tissue a body whose tree factorises at least 2x cheaper"
+    report.notes.append(f"kinematic tree rooted at {bodies[root_index].name} ({why}): {nonzeros} mass-matrix "
+                        f"nonzeros, factorisation cost {cost} (sum of squared dof depths)")
     joints, closures, parent, order = build_tree(bodies, conns, root_index, report)
     simplify_joint_laws(joints, law_tolerance, report)
     # stiff parts between bones (costal cartilage) become elastic bars, in either soft-tissue mode

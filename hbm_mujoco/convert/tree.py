@@ -1,8 +1,17 @@
-"""The kinematic tree: a spanning tree of the joint graph, rooted at the pelvis.
+"""The kinematic tree: a spanning tree of the joint graph, rooted where the mass matrix is sparsest.
 
 MuJoCo models are trees. Joints of the deck that would close a loop (ribs to sternum,
 clavicle to scapula) are kept as equality constraints; bodies that no joint reaches get a
 free joint of their own, and the report says so.
+
+Why the root matters: MuJoCo's joint-space mass matrix couples each degree of freedom with all
+the dofs between it and the root, and a human body's spine is a long chain of 6-dof joints. Rooted
+at the pelvis, the embedded F50 has dofs 132 deep (the skull) and 16 405 mass-matrix nonzeros;
+rooted at mid-thorax (T8), 72 deep and 8 005. The factorisations of every step (the mass matrix,
+the Newton solver's Hessian) scale with the sum of the squared depths (1.42 M against 0.35 M), and
+the lumped frontal sled ran in 6.2 ms of wall time per simulated ms against 12.4 (2-core AMD EPYC,
+2026-12-13). The physics is the same: a joint seen from its other body keeps its coordinates'
+meaning (:func:`reverse_dofs`).
 """
 
 from __future__ import annotations
@@ -16,9 +25,81 @@ from .report import APPROXIMATED, MAPPED, Report
 from .spec import BodySpec, DofSpec, JointSpec, LoopClosure
 
 
-def pick_root(bodies: list[BodySpec], requested: str | None = None) -> int:
-    """The root body: the one asked for, else the heaviest body of the pelvis section (VIVA
-    section 4), else the heaviest body."""
+FREE_DOFS = 6
+
+
+def connection_dofs(c: Connection) -> int:
+    """Degrees of freedom a deck joint gives its child body (a free ball has 3, a weld none)."""
+    if c.dofs:
+        return len(c.dofs)
+    return {"ball": 3, "free": FREE_DOFS}.get(c.kind, 0)
+
+
+def _spanning_tree(nbodies: int, conns: list[Connection], root: int):
+    """Breadth-first spanning tree: parent of each body (-1 root, -2 unreached), the tree's
+    connections in visiting order (as (parent, child, connection)), and the visiting order."""
+    adjacency: dict[int, list[Connection]] = {i: [] for i in range(nbodies)}
+    for c in conns:
+        adjacency[c.a].append(c)
+        adjacency[c.b].append(c)
+    parent = np.full(nbodies, -2)
+    parent[root] = -1
+    edges, used, order = [], set(), [root]
+    queue = deque([root])
+    while queue:
+        u = queue.popleft()
+        for c in sorted(adjacency[u], key=lambda c: c.name):
+            v = c.b if c.a == u else c.a
+            if parent[v] != -2 or id(c) in used:
+                continue
+            parent[v] = u
+            used.add(id(c))
+            edges.append((u, v, c))
+            order.append(v)
+            queue.append(v)
+    return parent, edges, order
+
+
+def factorisation_cost(nbodies: int, conns: list[Connection], root: int) -> tuple[int, int]:
+    """(mass-matrix nonzeros, sum of squared dof depths) of the tree rooted at ``root``: a dof's
+    depth counts itself and the dofs between it and the root (the root's free joint included);
+    MuJoCo's mass matrix holds ``depth`` nonzeros in that dof's row and factorising it costs about
+    ``depth**2`` operations. Bodies no joint reaches get a free joint of their own."""
+    parent, edges, _ = _spanning_tree(nbodies, conns, root)
+    depth = np.zeros(nbodies, int)
+    nonzeros, cost = 0, 0
+
+    def add_chain(base: int, n: int) -> int:
+        nonlocal nonzeros, cost
+        for k in range(1, n + 1):
+            nonzeros += base + k
+            cost += (base + k) ** 2
+        return base + n
+
+    depth[root] = add_chain(0, FREE_DOFS)
+    for u, v, c in edges:
+        depth[v] = add_chain(depth[u], connection_dofs(c))
+    for i in np.nonzero(parent == -2)[0]:
+        add_chain(0, FREE_DOFS)
+    return nonzeros, cost
+
+
+# Re-root away from the pelvis only when that makes the factorisation at least this many times
+# cheaper: a re-rooted tree writes some joints from their other body (reversed axes and order),
+# which is harder to read, so it has to pay (F50: 4.2x; a pelvis-femur-tibia chain: 1.15x).
+REROOT_MIN_GAIN = 2.0
+
+
+def pick_root(bodies: list[BodySpec], requested: str | None = None, conns: list[Connection] | None = None,
+              flex_bones: frozenset[str] = frozenset()) -> int:
+    """The root body: the one asked for; else the heaviest body of the pelvis section (VIVA
+    section 4; else the heaviest body), unless, given the joints, another body's tree is at least
+    :data:`REROOT_MIN_GAIN` times cheaper to factorise (:func:`factorisation_cost`): then the
+    cheapest (ties to the heavier body). Not with flex soft tissue on bones (``flex_bones``):
+    MuJoCo assembles the stiffness of a flex pinned to a bone through the bone's ancestor dofs,
+    so the pelvis, which carries the F50's heaviest flex pieces, stays the root (the frontal sled
+    with FLEX_CONVERSION took 29-31 ms of wall time per simulated ms rooted at T7, 22-26 at the
+    pelvis, 2-core AMD EPYC)."""
     if requested:
         for i, b in enumerate(bodies):
             if b.name == requested:
@@ -26,7 +107,12 @@ def pick_root(bodies: list[BodySpec], requested: str | None = None) -> int:
         raise ValueError(f"root body {requested!r} not found; bodies are {', '.join(b.name for b in bodies)}")
     pelvis = [i for i, b in enumerate(bodies) if b.section == 4]
     pool = pelvis or range(len(bodies))
-    return max(pool, key=lambda i: bodies[i].mass)
+    conventional = max(pool, key=lambda i: bodies[i].mass)
+    if not conns or flex_bones:
+        return conventional
+    cost = {i: factorisation_cost(len(bodies), conns, i)[1] for i in range(len(bodies))}
+    cheapest = min(cost, key=lambda i: (cost[i], -bodies[i].mass, bodies[i].name))
+    return cheapest if cost[conventional] >= REROOT_MIN_GAIN * cost[cheapest] else conventional
 
 
 def reverse_dofs(dofs: list[DofSpec]) -> list[DofSpec]:
@@ -41,28 +127,12 @@ def reverse_dofs(dofs: list[DofSpec]) -> list[DofSpec]:
 
 def build_tree(bodies: list[BodySpec], conns: list[Connection], root: int, report: Report):
     """Joints (one per non-root body), loop closures, and the parent of each body (-1 root)."""
-    adjacency: dict[int, list[Connection]] = {i: [] for i in range(len(bodies))}
-    for c in conns:
-        adjacency[c.a].append(c)
-        adjacency[c.b].append(c)
-    parent = np.full(len(bodies), -2)
-    parent[root] = -1
+    parent, edges, order = _spanning_tree(len(bodies), conns, root)
     joints: list[JointSpec] = []
-    used: set[int] = set()
-    order = [root]
-    queue = deque([root])
-    while queue:
-        u = queue.popleft()
-        for c in sorted(adjacency[u], key=lambda c: c.name):
-            v = c.b if c.a == u else c.a
-            if parent[v] != -2 or id(c) in used:
-                continue
-            parent[v] = u
-            used.add(id(c))
-            dofs = c.dofs if c.a == u else reverse_dofs(c.dofs)
-            joints.append(JointSpec(c.name, c.kind, bodies[u].name, bodies[v].name, c.anchor, dofs, c.source))
-            order.append(v)
-            queue.append(v)
+    used = {id(c) for _, _, c in edges}
+    for u, v, c in edges:
+        dofs = c.dofs if c.a == u else reverse_dofs(c.dofs)
+        joints.append(JointSpec(c.name, c.kind, bodies[u].name, bodies[v].name, c.anchor, dofs, c.source))
     closures = []
     for c in conns:
         if id(c) in used:

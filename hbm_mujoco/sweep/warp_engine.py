@@ -114,9 +114,11 @@ class WarpEngine(Engine):
                     rows[e.field] = np.repeat(np.asarray(getattr(m, e.field))[None], n, axis=0)
                 for i, v in enumerate(variants):
                     e.apply(rows[e.field][i], v.values[p_name])
-        if m.nflex and m.opt.solver == mujoco.mjtSolver.mjSOL_NEWTON:
-            # MuJoCo Warp's Newton solver under the discrete integrator requires interpolated flex
-            # nodes on 3-DOF slider bodies (ValueError otherwise); the converter's CG settings instead
+        if m.opt.solver != mujoco.mjtSolver.mjSOL_CG:
+            # CG on the device: MuJoCo Warp's float32 Newton step gave NaN in 879 of 1 024 identical
+            # worlds of the mid-thorax-rooted F50 frontal scene within 300 steps, CG in none, and ran
+            # 48 690 world-steps/s (H100; the pelvis-rooted model: Newton 34 060, CG 24 078;
+            # benchmarks/warp_solver_probe.py); Warp's Newton also refuses flex pinned to bones
             m.opt.solver, m.opt.tolerance = mujoco.mjtSolver.mjSOL_CG, max(float(m.opt.tolerance), 1e-6)
         mw = mjw.put_model(m)
         for name, arr in rows.items():

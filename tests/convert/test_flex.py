@@ -164,7 +164,10 @@ def test_pinned_vertices_move_with_the_femur(flexed, dof):
 
 def test_flex_model_settles_on_a_floor(flexed):
     """The same drop as the lumped settling test: 1 s on a floor plane, no NaN, no MuJoCo
-    warning, the thigh flex ends up resting on the floor with shallow contact."""
+    warning, the thigh flex ends up resting on the floor with shallow contact. The leg lands on
+    the pelvis and tibia and then turns about the hip (the deck's 1 N m of resistance) until the
+    thigh lies on its side, so during the last 0.1 s its edge may still roll in (no contact
+    deeper than 20 mm); at the end it rests within 5 mm."""
     out, _, _ = flexed
     result, _ = out["trilinear"]
     scene = result.xml.parent / "scene.xml"
@@ -174,16 +177,18 @@ def test_flex_model_settles_on_a_floor(flexed):
     model = mujoco.MjModel.from_xml_path(str(scene))
     data = mujoco.MjData(model)
     steps = int(1.0 / model.opt.timestep)
-    worst, flex_contacts = 0.0, 0
+    depths = []
     for i in range(steps):
         mujoco.mj_step(model, data)
         if i > steps * 9 // 10 and data.ncon:  # the last 0.1 s
-            worst = min(worst, data.contact.dist[: data.ncon].min())
-            flex_contacts = max(flex_contacts, int((data.contact.flex[: data.ncon].max(axis=1) >= 0).sum()))
+            on_flex = (data.contact.flex[: data.ncon].max(axis=1) >= 0)
+            depths.extend(data.contact.dist[: data.ncon][on_flex].tolist())
     assert np.isfinite(data.qpos).all() and not any(w.number for w in data.warning)
     assert np.isfinite(data.flexvert_xpos).all()
-    assert flex_contacts > 0  # the flesh, not the bone, is on the floor
-    assert -0.005 < worst < 0
+    final = data.contact.dist[: data.ncon][data.contact.flex[: data.ncon].max(axis=1) >= 0]
+    assert len(final)  # the flesh, not the bone, is on the floor
+    assert -0.005 < final.min() and final.max() < 0.001
+    assert min(depths) > -0.02
 
 
 def test_tissue_tied_to_two_bones_is_split_per_bone(tmp_path):
@@ -275,3 +280,61 @@ def test_interpolated_pin_rule():
     pins, ok = pinned_nodes(pts, np.arange(8) == 0, np.array([1, 1, 1]), 1)
     assert not ok and len(pins) == 3
     assert FlexOptions(dof="quadratic").cells == 1 and FlexOptions().cells == 2
+
+
+def _pendulum_with_expanded_flex(young: float) -> tuple[mujoco.MjModel, list[tuple[int, float, np.ndarray]]]:
+    """A 1 kg bone on a hinge (y) at the world origin, and a 0.1 m cube of tissue 0.3-0.4 m out
+    along x, one trilinear cell pinned to the bone at three corners, written as the converter
+    writes an interpolated flex (:func:`mjcf._expanded_flex`)."""
+    import xml.etree.ElementTree as ET
+
+    from hbm_mujoco.convert.flex import hex_tets
+    from hbm_mujoco.convert.mjcf import _expanded_flex
+    from hbm_mujoco.convert.spec import FlexSpec
+
+    corners = np.array([[x, y, z] for x in (0.3, 0.4) for y in (-0.05, 0.05) for z in (-0.05, 0.05)])
+    hexa = np.array([[0, 4, 6, 2, 1, 5, 7, 3]])  # LS-DYNA order: bottom face then top face
+    tets, _ = hex_tets(corners, hexa)
+    f = FlexSpec(name="cube", body="bone", part_ids=[1], points=corners, elements=tets, node_rows=np.arange(8),
+                 pinned=np.array([0, 1, 2]), tied=np.array([0, 1, 2]), dof="trilinear", cellcount=np.array([1, 1, 1]),
+                 mass=2.0, young=young, poisson=0.3, poisson_deck=0.3, damping=0.01, radius=0.001, dofs=15)
+    root = ET.fromstring('<mujoco><option integrator="discrete" timestep="1e-4"/><worldbody><body name="bone">'
+                         '<joint name="h" type="hinge" axis="0 1 0"/><geom type="box" size=".02 .02 .02" pos="0.3 0 0" '
+                         'mass="1" contype="0" conaffinity="0"/></body></worldbody><deformable/></mujoco>')
+    nodes = _expanded_flex(root.find("deformable"), f, np.zeros(3))
+    root.find("worldbody").extend(nodes)
+    model = mujoco.MjModel.from_xml_string(ET.tostring(root, encoding="unicode"))
+    free = [(b, float(model.body_mass[b]), model.body_pos[b].copy()) for b in range(model.nbody)
+            if model.body_parentid[b] == 0 and model.body(b).name.startswith("cube_")]
+    return model, free
+
+
+def test_interpolated_flex_swings_as_the_rigid_body_in_the_stiff_limit():
+    """The written layout (pinned nodes on the bone, free nodes on world sliders): with a stiff
+    tissue (E = 30 MPa), 0.3 s of swinging under gravity from horizontal ends where the rigid
+    pendulum of the same masses ends (a compound pendulum built from point masses, no flex); a
+    soft tissue (30 kPa) lags behind it. MuJoCo's own flexcomp, free nodes sliding in the bone's
+    frame, ended 3.5 % short in the stiff limit (MuJoCo 4.0.1)."""
+    model, free = _pendulum_with_expanded_flex(3e7)
+    assert len(free) == 5 and sum(m for _, m, _ in free) == pytest.approx(2.0, rel=1e-9)
+    for b, _, _ in free:  # world sliders along x, y, z
+        j = model.body_jntadr[b]
+        assert model.body_jntnum[b] == 3 and all(model.jnt_type[j + k] == mujoco.mjtJoint.mjJNT_SLIDE for k in range(3))
+        np.testing.assert_allclose(model.jnt_axis[j:j + 3], np.eye(3))
+    points = "".join(f'<body pos="{p[0]} {p[1]} {p[2]}"><inertial pos="0 0 0" mass="{m!r}" diaginertia="1e-12 1e-12 1e-12"/>'
+                     f'</body>' for _, m, p in free)
+    rigid = mujoco.MjModel.from_xml_string(
+        '<mujoco><option integrator="discrete" timestep="1e-4"/><worldbody><body name="bone"><joint name="h" type="hinge" '
+        f'axis="0 1 0"/><geom type="box" size=".02 .02 .02" pos="0.3 0 0" mass="1"/>{points}</body></worldbody></mujoco>')
+
+    def swing(m):
+        d = mujoco.MjData(m)
+        for _ in range(3000):
+            mujoco.mj_step(m, d)
+        return float(d.qpos[m.joint("h").id])
+
+    reference = swing(rigid)
+    assert reference > 1.0  # it swung down past 57 degrees
+    assert swing(model) == pytest.approx(reference, abs=1e-3)
+    soft, _ = _pendulum_with_expanded_flex(3e4)
+    assert abs(swing(soft) - reference) > 0.01
