@@ -85,9 +85,9 @@ def quat_from_matrix(R: np.ndarray) -> np.ndarray:
 
 
 def world_slider_nodes(model: mujoco.MjModel) -> list[tuple[int, np.ndarray]]:
-    """Bodies on three world-axis slides, children of the world: the free grid nodes of the
-    occupant's interpolated flex soft tissue (the converter puts them there; the pinned nodes are
-    the bones). Each as (body id, qpos addresses of its x, y, z slides)."""
+    """Bodies on three world-axis slides, children of the world: the grid nodes of the
+    occupant's interpolated flex soft tissue (the converter puts them there, held to their bones
+    by ``pin_`` connects). Each as (body id, qpos addresses of its x, y, z slides)."""
     out = []
     for b in range(1, model.nbody):
         if model.body_parentid[b] != 0 or model.body_jntnum[b] != 3:
@@ -195,18 +195,21 @@ def occupant_flexes(model: mujoco.MjModel) -> np.ndarray:
 
 
 def flex_bone(model: mujoco.MjModel, flex: int) -> int:
-    """The body a flex piece is pinned to. Its node bodies (``--soft-tissue flex`` of the
-    converter) are that body itself (pinned nodes) and the free nodes' bodies: bodies on three
-    slides, children of the bone (full dofs) or of the world (interpolated flexes)."""
+    """The body a flex piece is pinned to (``--soft-tissue flex`` of the converter). An
+    interpolated flex's nodes slide on world axes, the pinned ones held to the bone by ``connect``
+    constraints; a full-dof flex's node bodies are the bone itself (pinned nodes) and the free
+    nodes' bodies, children of it."""
     nodes = model.flex_nodebodyid[model.flex_nodeadr[flex]:model.flex_nodeadr[flex] + model.flex_nodenum[flex]]
-
-    def slider(b: int) -> bool:
-        return model.body_jntnum[b] == 3 and all(model.jnt_type[model.body_jntadr[b] + k] == mujoco.mjtJoint.mjJNT_SLIDE
-                                                 for k in range(3))
-
-    pinned = [int(b) for b in nodes if not slider(b)]
-    if pinned:
-        return pinned[0]
+    unique = set(nodes.tolist())
+    for e in range(model.neq):
+        if (model.eq_type[e] == mujoco.mjtEq.mjEQ_CONNECT and model.eq_objtype[e] == mujoco.mjtObj.mjOBJ_BODY
+                and model.eq_obj1id[e] in unique and model.eq_obj2id[e] not in unique):
+            return int(model.eq_obj2id[e])
+    if len(unique) == 1:
+        return int(nodes[0])
+    for b in nodes:
+        if model.body_parentid[b] in unique:
+            return int(model.body_parentid[b])
     return int(model.body_parentid[nodes[0]])  # no pinned node: all nodes hang from the bone
 
 

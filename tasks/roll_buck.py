@@ -185,7 +185,7 @@ class Scene(loadcase.Scene):
         self.buck_inertia = float(m.dof_armature[self.buck_dof] + 50.0)
         root = next(i for i in range(m.njnt) if m.jnt_type[i] == mujoco.mjtJoint.mjJNT_FREE)
         self.root_dofs = np.arange(m.jnt_dofadr[root], m.jnt_dofadr[root] + 6)
-        # the occupant's tree, and the free nodes of its flex soft tissue (on world sliders)
+        # the occupant's tree, and the nodes of its flex soft tissue (on world sliders)
         node_dofs = [m.body_dofadr[b] + k for b, _ in world_slider_nodes(m) for k in range(3)]
         self.occupant_dofs = np.union1d([i for i in range(m.nv) if m.body_rootid[m.dof_bodyid[i]]
                                          == m.body_rootid[m.jnt_bodyid[root]]], node_dofs).astype(int)

@@ -30,8 +30,9 @@ Design decisions (each is written into the conversion report where it applies):
   crash-pulse rates (100 ms). Materials of other kinds stay lumped (reported).
 * **Mass.** The flexcomp ``mass`` is the deck mass of its elements. MuJoCo spreads it
   uniformly: over the points for full dofs (a pinned point's share is not created, so it is
-  lumped onto the bone here, at the pinned nodes), over the interpolation grid for
-  trilinear/quadratic (pinned nodes' share goes to the free nodes). Total mass is exact;
+  lumped onto the bone here, at the pinned nodes), over all the interpolation grid's nodes for
+  trilinear/quadratic (they all move: the pinned ones are held to the bone by connects, see
+  :mod:`.mjcf`). Total mass is exact;
   the distribution inside a piece is approximate.
 * **Pinning.** Full dofs: the vertices the deck ties to the bone (owner >= 0 in
   ``build_bodies``: nodes shared with the bone or extra nodes of it) are pinned. Interpolated:
@@ -379,8 +380,8 @@ def _pieces(es, sel, b, mid, pids, consts, deck, mesh, bodies, owner, report, op
         else:
             cellcount = options.cellcount(extent)
             pins, ok = pinned_nodes(points, tied, cellcount, options.order)
-            nnode = int(np.prod(options.order * cellcount + 1))
-            nfree = nnode - len(pins)
+            # every grid node moves (world sliders; the pinned ones are held by connects: see mjcf)
+            nfree = int(np.prod(options.order * cellcount + 1))
             if not ok:
                 how.append(f"approximated: interpolation grid {cellcount.tolist()} too coarse to resolve the "
                            f"attachment, the {len(pins)} nodes with the largest tied share pinned")

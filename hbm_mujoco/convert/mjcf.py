@@ -11,18 +11,17 @@ Conventions of the written model:
   geoms have ``conaffinity=1`` and never with each other; bone meshes are visual only
   (group 1), convex collision pieces are group 3, landmarks are sites in group 4;
 * joint laws are fixed-tendon springs (see :mod:`.joint_laws`), stops are joint limits;
-* flex soft tissue (``soft_tissue="flex"``, see :mod:`.flex`) is a flex, contype=1 conaffinity=0
-  like the flesh geoms, visible in group 2. A full-dof flex is a ``flexcomp`` in its bone's body,
-  its tied points pinned. An interpolated flex (trilinear, quadratic) is written expanded: the
-  ``<flex>`` whose pinned nodes are the bone itself and whose free grid nodes are bodies on world
-  x/y/z slides in the worldbody (MuJoCo's own expansion of the flexcomp, with the free nodes moved
-  out of the bone). Why not the flexcomp: its free nodes slide in the bone's frame, and MuJoCo 4.0
-  gets that wrong: a stiff flex on a pendulum swings 3.5 % short of the rigid pendulum of the same
-  mass layout (0.3 s, converged in the timestep), while the expanded one matches it to 1e-4
-  (tests/convert/test_flex.py). The expanded form costs more: MuJoCo assembles the stiffness of a
-  flex pinned to an articulated bone through the bone's ancestor dofs either way (the F50 frontal
-  sled: 20 ms of wall time per simulated ms as a flexcomp, 22-26 expanded; see :mod:`.tree` for
-  why such models keep the pelvis as root). Its elasticity is
+* flex soft tissue (``soft_tissue="flex"``, see :mod:`.flex`) is a ``flexcomp``, contype=1
+  conaffinity=0 like the flesh geoms, visible in group 2. A full-dof flex is in its bone's body,
+  its tied points pinned. An interpolated flex (trilinear, quadratic) is in the worldbody, every
+  grid node a body on world x/y/z slides, and the nodes a pin would hold are held to the bone by
+  rigid ``connect`` constraints (``pin_<node body>``) instead. Why: the flexcomp's own layout (free
+  nodes sliding in the bone's frame) is wrong in MuJoCo 4.0.1: a stiff flex on a pendulum swings
+  3.5 % short of the rigid pendulum of the same mass layout (0.3 s, converged in the timestep);
+  on world sliders it matches it (tests/convert/test_flex.py). And MuJoCo assembles the stiffness
+  of a flex on a moving bone through the bone's whole chain of ancestor dofs: the F50 frontal sled
+  took 20 ms of wall time per simulated ms with the flexcomp (pelvis root; 68-72 rooted at
+  mid-thorax), 13-15 on world sliders (mid-thorax root; 2-core AMD EPYC, 2026-12-13). Its elasticity is
   integrated only by ``integrator="discrete"`` (MuJoCo 4.0 rejects implicit/implicitfast for
   flex elasticity). Solver: CG for many flex dofs (2-20x faster than Newton on soft 3D flex, and
   the one MJX-Warp needs for flexes pinned to articulated bodies), Newton for a few (see
@@ -51,7 +50,7 @@ FLEX_RGBA = "0.85 0.65 0.55 0.6"
 # crossover between the two was not measured.
 NEWTON_MAX_FLEX_DOFS = 500
 
-# Time constant of the rigid equality constraints (the loop-closing deck joints), in
+# Time constant of the rigid equality constraints (loop-closing deck joints, flex pins), in
 # timesteps: MuJoCo's refsafe floor (2 x timestep), the stiffest a step resolves. MuJoCo's default
 # (20 ms) let the loop-closing right sternoclavicular joint of the F50 open by 40 mm under the belt.
 RIGID_TIMESTEPS = 2.0
@@ -114,8 +113,8 @@ def build_mjcf(spec: OccupantSpec, mesh_dir: Path, meshdir_attr: str, *, timeste
     origin_of: dict[str, np.ndarray] = {}
     flexes: dict[str, list[FlexSpec]] = {}
     for f in spec.flexes:
-        flexes.setdefault(f.body, []).append(f)
-    deformable = ET.SubElement(root, "deformable")
+        if f.dof == "full":
+            flexes.setdefault(f.body, []).append(f)
     rigid_solref = fmt([RIGID_TIMESTEPS * timestep, 1.0])
 
     def add_body(parent_el: ET.Element, name: str, parent_origin: np.ndarray) -> None:
@@ -152,19 +151,21 @@ def build_mjcf(spec: OccupantSpec, mesh_dir: Path, meshdir_attr: str, *, timeste
             ET.SubElement(asset, "mesh", name=mesh_name, file=f"{mesh_name}.stl")
             ET.SubElement(el, "geom", name=mesh_name, mesh=mesh_name, attrib={"class": "flesh"})
         for f in flexes.get(name, []):
-            if f.dof == "full":
-                _flexcomp(el, f, origin)
-            else:
-                free_nodes.extend(_expanded_flex(deformable, f, origin))
+            _flexcomp(el, f, origin)
         for lmk in landmarks.get(name, []):
             ET.SubElement(el, "site", name=lmk.name, pos=fmt(lmk.position - origin), attrib={"class": "landmark"})
         for child in sorted(children.get(name, [])):
             add_body(el, child, origin)
 
-    free_nodes: list[ET.Element] = []
     for top in [spec.root] + sorted(c for c in children.get(None, []) if c != spec.root):
         add_body(world, top, np.zeros(3))
-    world.extend(free_nodes)  # after the occupant's tree: its dofs come first
+    for f in spec.flexes:  # interpolated: on world sliders, pinned by connects (module docstring)
+        if f.dof != "full":
+            _flexcomp(world, f, np.zeros(3), pinned=False)
+            for node in np.asarray(f.pinned).tolist():
+                body = flex_node_body(f, node)
+                ET.SubElement(equality, "connect", name=f"pin_{body}", body1=body, body2=f.body, anchor="0 0 0",
+                              solref=rigid_solref)
     for c in spec.closures:
         anchor = c.anchor - origin_of[c.body1]
         if c.kind == "weld":
@@ -179,70 +180,36 @@ def build_mjcf(spec: OccupantSpec, mesh_dir: Path, meshdir_attr: str, *, timeste
                 w = body_invweight0[c.body1] + body_invweight0[c.body2]
                 el.set("solref", fmt(stop_solref(c.stiffness, w, impedance=_DEFAULT_IMPEDANCE)))
                 el.set("solimp", fmt(_solimp(_DEFAULT_IMPEDANCE)))
-    for el in (tendon, equality, asset, deformable):
+    for el in (tendon, equality, asset):
         if len(el) == 0:
             root.remove(el)
     ET.indent(root, space="  ")
     return root
 
 
-def _expanded_flex(deformable: ET.Element, f: FlexSpec, origin: np.ndarray) -> list[ET.Element]:
-    """An interpolated flex as MuJoCo expands its flexcomp (grid nodes, their masses, the pinned
-    nodes on the bone), written as a ``<flex>`` under ``deformable``; returns its free node bodies,
-    to be put in the worldbody: on world x/y/z slides (see the module docstring). Numbers come
-    from the compiled expansion (full precision), the layout from MuJoCo's own XML of it."""
-    import mujoco
-
-    probe = ET.Element("mujoco")
-    ET.SubElement(probe, "compiler", angle="radian")
-    ET.SubElement(probe, "option", integrator="discrete")
-    bone = ET.SubElement(ET.SubElement(probe, "worldbody"), "body", name=f.body, pos=fmt(origin))
-    ET.SubElement(bone, "freejoint")
-    ET.SubElement(bone, "inertial", pos="0 0 0", mass="1", diaginertia="1 1 1")
-    _flexcomp(bone, f, origin)
-    spec = mujoco.MjSpec.from_string(ET.tostring(probe, encoding="unicode"))
-    model = spec.compile()
-    expanded = ET.fromstring(spec.to_xml())
-    flex = expanded.find("deformable/flex")
-    fid = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_FLEX, f.name)
-    a, n = model.flex_nodeadr[fid], model.flex_nodenum[fid]
-    flex.set("vertex", fmt((f.points - origin).ravel()))
-    flex.set("nodecoord", fmt(model.flex_node[a:a + n].ravel()))
-    for child in list(flex):  # MuJoCo's XML rounds to 6 digits: the flexcomp's own settings, in full
-        flex.remove(child)
-    _flex_settings(flex, f)
-    deformable.append(flex)
-    nodes = []
-    for b in model.flex_nodebodyid[a:a + n]:
-        if b == model.body(f.body).id:
-            continue  # a pinned node: the bone itself
-        body = ET.Element("body", name=model.body(b).name, pos=fmt(origin + model.body_pos[b]))
-        ET.SubElement(body, "inertial", pos="0 0 0", mass=fmt(model.body_mass[b]), diaginertia=fmt(model.body_inertia[b]))
-        for axis in ("1 0 0", "0 1 0", "0 0 1"):
-            ET.SubElement(body, "joint", type="slide", axis=axis)
-        nodes.append(body)
-    return nodes
+def flex_node_body(f: FlexSpec, node: int) -> str:
+    """Name of the body MuJoCo's flexcomp makes for interpolation node ``node`` of ``f``
+    (``<name>_<i>_<j>_<k>``, z fastest: the order of :attr:`FlexSpec.pinned`)."""
+    order = 1 if f.dof == "trilinear" else 2
+    dims = np.asarray(f.cellcount) * order + 1
+    return f.name + "".join(f"_{i}" for i in np.unravel_index(int(node), tuple(dims)))
 
 
-def _flexcomp(parent: ET.Element, f: FlexSpec, origin: np.ndarray) -> None:
-    """A ``type="direct"`` flexcomp: points in the (world-aligned) body frame, tetrahedra,
-    deck mass, elasticity, outer-surface contact and the pins to the bone."""
+def _flexcomp(parent: ET.Element, f: FlexSpec, origin: np.ndarray, pinned: bool = True) -> None:
+    """A ``type="direct"`` flexcomp: points in the parent's (world-aligned) frame, tetrahedra,
+    deck mass, elasticity, outer-surface contact and, with ``pinned``, the pins to the bone."""
     attrs = {"name": f.name, "type": "direct", "dim": "3", "dof": f.dof,
              "point": fmt((f.points - origin).ravel()), "element": " ".join(map(str, f.elements.ravel().tolist())),
              "mass": fmt(f.mass), "radius": fmt(f.radius), "rgba": FLEX_RGBA, "group": "2"}
     if f.cellcount is not None:
         attrs["cellcount"] = " ".join(map(str, np.asarray(f.cellcount).tolist()))
     fc = ET.SubElement(parent, "flexcomp", attrs)
-    _flex_settings(fc, f)
-    ET.SubElement(fc, "edge", equality="false")
-    ET.SubElement(fc, "pin", id=" ".join(map(str, np.asarray(f.pinned).tolist())))
-
-
-def _flex_settings(el: ET.Element, f: FlexSpec) -> None:
-    """Elasticity and contact of a flex (``flexcomp`` or expanded ``flex``)."""
-    ET.SubElement(el, "elasticity", young=fmt(f.young), poisson=fmt(f.poisson), damping=fmt(f.damping))
-    ET.SubElement(el, "contact", contype="1", conaffinity="0", condim="3", friction="0.5 0.005 0.0001",
+    ET.SubElement(fc, "elasticity", young=fmt(f.young), poisson=fmt(f.poisson), damping=fmt(f.damping))
+    ET.SubElement(fc, "contact", contype="1", conaffinity="0", condim="3", friction="0.5 0.005 0.0001",
                   solref="0.004 1", selfcollide="none", activelayers="2")
+    ET.SubElement(fc, "edge", equality="false")
+    if pinned:
+        ET.SubElement(fc, "pin", id=" ".join(map(str, np.asarray(f.pinned).tolist())))
 
 
 def xml_text(root: ET.Element) -> str:

@@ -131,9 +131,9 @@ def occupant_spec(deck: Deck, *, name: str, units_name: str = "mm-ms-kg-kN", roo
 
     conns = deck_joints(deck, mesh, owner, units, report) + discrete_beam_joints(deck, mesh, owner, units, report)
     apply_joint_stiffness(deck, mesh, conns, part_body, units, report)
-    root_index = pick_root(bodies, root, conns, flex_bones=frozenset(f.body for f in flexes))
+    root_index = pick_root(bodies, root, conns)
     nonzeros, cost = factorisation_cost(len(bodies), conns, root_index)
-    why = "as asked" if root else "the pelvis, or with lumped tissue a body whose tree factorises at least 2x cheaper"
+    why = "as asked" if root else "the pelvis, or a body whose tree factorises at least 2x cheaper"
     report.notes.append(f"kinematic tree rooted at {bodies[root_index].name} ({why}): {nonzeros} mass-matrix "
                         f"nonzeros, factorisation cost {cost} (sum of squared dof depths)")
     joints, closures, parent, order = build_tree(bodies, conns, root_index, report)

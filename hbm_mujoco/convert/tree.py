@@ -90,16 +90,11 @@ def factorisation_cost(nbodies: int, conns: list[Connection], root: int) -> tupl
 REROOT_MIN_GAIN = 2.0
 
 
-def pick_root(bodies: list[BodySpec], requested: str | None = None, conns: list[Connection] | None = None,
-              flex_bones: frozenset[str] = frozenset()) -> int:
+def pick_root(bodies: list[BodySpec], requested: str | None = None, conns: list[Connection] | None = None) -> int:
     """The root body: the one asked for; else the heaviest body of the pelvis section (VIVA
     section 4; else the heaviest body), unless, given the joints, another body's tree is at least
     :data:`REROOT_MIN_GAIN` times cheaper to factorise (:func:`factorisation_cost`): then the
-    cheapest (ties to the heavier body). Not with flex soft tissue on bones (``flex_bones``):
-    MuJoCo assembles the stiffness of a flex pinned to a bone through the bone's ancestor dofs,
-    so the pelvis, which carries the F50's heaviest flex pieces, stays the root (the frontal sled
-    with FLEX_CONVERSION took 29-31 ms of wall time per simulated ms rooted at T7, 22-26 at the
-    pelvis, 2-core AMD EPYC)."""
+    cheapest (ties to the heavier body)."""
     if requested:
         for i, b in enumerate(bodies):
             if b.name == requested:
@@ -108,7 +103,7 @@ def pick_root(bodies: list[BodySpec], requested: str | None = None, conns: list[
     pelvis = [i for i, b in enumerate(bodies) if b.section == 4]
     pool = pelvis or range(len(bodies))
     conventional = max(pool, key=lambda i: bodies[i].mass)
-    if not conns or flex_bones:
+    if not conns:
         return conventional
     cost = {i: factorisation_cost(len(bodies), conns, i)[1] for i in range(len(bodies))}
     cheapest = min(cost, key=lambda i: (cost[i], -bodies[i].mass, bodies[i].name))

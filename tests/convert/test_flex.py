@@ -137,11 +137,11 @@ def test_flex_elasticity_is_the_ogden_small_strain_modulus(flexed, dof):
     assert model.flex_damping[0] == pytest.approx(0.01)
 
 
-@pytest.mark.parametrize("dof", ["trilinear", "full"])
-def test_pinned_vertices_move_with_the_femur(flexed, dof):
-    """Deform the flex, swing the hip: the tied vertices follow the femur exactly, the others do not."""
+def test_pinned_vertices_move_with_the_femur(flexed):
+    """Full dofs: deform the flex, swing the hip: the tied vertices follow the femur exactly (they
+    are pinned to it), the others do not."""
     out, e, _ = flexed
-    result, model = out[dof]
+    result, model = out["full"]
     data = mujoco.MjData(model)
     rng = np.random.default_rng(0)
     slides = [j for j in range(model.njnt) if model.jnt_type[j] == mujoco.mjtJoint.mjJNT_SLIDE]
@@ -162,12 +162,51 @@ def test_pinned_vertices_move_with_the_femur(flexed, dof):
     assert np.linalg.norm(xv[free] - rigid[free], axis=1).min() > 1e-4
 
 
+def test_interpolated_flex_nodes_slide_on_world_axes_and_are_pinned_by_connects(flexed):
+    """Trilinear: every grid node a body on world x/y/z slides; each pinned node held to the femur
+    by a rigid connect (2 x timestep), at its node with no violation in the deck posture; swung
+    about the hip for 0.1 s, the tied vertices stay on the femur (within 0.1 mm)."""
+    out, e, _ = flexed
+    result, model = out["trilinear"]
+    f = result.spec.flexes[0]
+    fid = 0
+    nodes = model.flex_nodebodyid[model.flex_nodeadr[fid]: model.flex_nodeadr[fid] + model.flex_nodenum[fid]]
+    assert len(nodes) == 12 and f.dofs == 36
+    for b in nodes:
+        j = model.body_jntadr[b]
+        assert model.body_parentid[b] == 0 and model.body_jntnum[b] == 3
+        np.testing.assert_allclose(model.jnt_axis[j:j + 3], np.eye(3))
+    femur = model.body("RLX_Femur").id
+    pins = [k for k in range(model.neq) if model.equality(k).name.startswith("pin_")]
+    assert len(pins) == len(f.pinned) >= 3
+    assert all(model.eq_obj2id[k] == femur and model.eq_obj1id[k] in nodes for k in pins)
+    np.testing.assert_allclose(model.eq_solref[pins], [[2 * model.opt.timestep, 1.0]] * len(pins))
+    data = mujoco.MjData(model)
+    mujoco.mj_forward(model, data)
+    rows = [i for i in range(data.nefc) if data.efc_type[i] == mujoco.mjtConstraint.mjCNSTR_EQUALITY]
+    assert np.abs(data.efc_pos[rows]).max() < 1e-12
+    model.opt.gravity[:] = 0
+    data.qvel[model.jnt_dofadr[model.joint("hip_right_101_y").id]] = 3.0  # rad/s
+    for _ in range(int(0.1 / model.opt.timestep)):
+        mujoco.mj_step(model, data)
+    R = data.xmat[femur].reshape(3, 3)
+    rigid = data.xpos[femur] + (f.points - e.hip * 1e-3) @ R.T
+    xv = data.flexvert_xpos[model.flex_vertadr[0]: model.flex_vertadr[0] + model.flex_vertnum[0]]
+    tied = np.asarray(f.tied)
+    assert np.linalg.norm(R - np.eye(3)) > 0.1  # the femur did swing
+    assert np.linalg.norm(xv[tied] - rigid[tied], axis=1).max() < 1e-4
+    free = np.setdiff1d(np.arange(len(f.points)), tied)
+    assert np.linalg.norm(xv[free] - rigid[free], axis=1).max() < 1e-3  # a 2.7 MPa block barely deforms
+
+
 def test_flex_model_settles_on_a_floor(flexed):
     """The same drop as the lumped settling test: 1 s on a floor plane, no NaN, no MuJoCo
-    warning, the thigh flex ends up resting on the floor with shallow contact. The leg lands on
-    the pelvis and tibia and then turns about the hip (the deck's 1 N m of resistance) until the
-    thigh lies on its side, so during the last 0.1 s its edge may still roll in (no contact
-    deeper than 20 mm); at the end it rests within 5 mm."""
+    warning, the thigh flex ends up resting on the floor. The leg lands on the pelvis and tibia
+    and then turns about the hip (the deck's 1 N m of resistance) until the thigh lies on its tied
+    face, whose pinned nodes (light bodies held to the femur by connects) carry the leg: MuJoCo's
+    contact softness scales with the mass of the body it acts on, so it rests 10-12 mm deep there
+    (5 mm with the nodes pinned inside the femur, the layout mjcf's docstring says is wrong).
+    Bound: within 15 mm at rest, none deeper than 20 mm over the last 0.1 s."""
     out, _, _ = flexed
     result, _ = out["trilinear"]
     scene = result.xml.parent / "scene.xml"
@@ -187,7 +226,7 @@ def test_flex_model_settles_on_a_floor(flexed):
     assert np.isfinite(data.flexvert_xpos).all()
     final = data.contact.dist[: data.ncon][data.contact.flex[: data.ncon].max(axis=1) >= 0]
     assert len(final)  # the flesh, not the bone, is on the floor
-    assert -0.005 < final.min() and final.max() < 0.001
+    assert -0.015 < final.min() and final.max() < 0.001
     assert min(depths) > -0.02
 
 
@@ -205,14 +244,20 @@ def test_tissue_tied_to_two_bones_is_split_per_bone(tmp_path):
     shear = 0.001 * GPA / (2 * 1.49)
     for f in pads:
         assert f.poisson == POISSON_CAP and f.young == pytest.approx(2 * shear * (1 + POISSON_CAP), rel=1e-12)
-        # each piece's parent is its bone, and its pinned nodes/vertices belong to it
+        # each piece's pinned nodes are held to its own bone
         fid = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_FLEX, f.name)
         nodes = model.flex_nodebodyid[model.flex_nodeadr[fid]: model.flex_nodeadr[fid] + model.flex_nodenum[fid]]
-        assert (nodes == model.body(f.body).id).sum() == len(f.pinned) >= 3
-    # bend the knee: the tibia piece's tied vertices follow the tibia, the femur piece's stay
+        pins = [k for k in range(model.neq) if model.eq_obj1id[k] in nodes and model.equality(k).name.startswith("pin_")]
+        assert len(pins) == len(f.pinned) >= 3 and all(model.eq_obj2id[k] == model.body(f.body).id for k in pins)
+    # bend the knee (0.5 rad in 0.1 s, gravity off): the tibia piece's tied vertices follow the
+    # tibia, the femur piece's stay with the femur (the connects hold them within 0.1 mm)
+    model.opt.gravity[:] = 0
     data = mujoco.MjData(model)
-    data.qpos[model.jnt_qposadr[model.joint("knee_right_102").id]] = 0.5
-    mujoco.mj_forward(model, data)
+    knee = model.jnt_dofadr[model.joint("knee_right_102").id]
+    for _ in range(int(0.1 / model.opt.timestep)):
+        data.qvel[knee] = 5.0
+        mujoco.mj_step(model, data)
+    assert data.qpos[model.jnt_qposadr[model.joint("knee_right_102").id]] > 0.3
     for f in pads:
         fid = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_FLEX, f.name)
         xv = data.flexvert_xpos[model.flex_vertadr[fid]: model.flex_vertadr[fid] + model.flex_vertnum[fid]]
@@ -220,7 +265,7 @@ def test_tissue_tied_to_two_bones_is_split_per_bone(tmp_path):
         R = data.xmat[b].reshape(3, 3)
         anchor = np.array([0.415, 0.075, 0.0]) if f.body == "RLX_Tibia" else np.array([0.0, 0.075, 0.0])
         rigid = data.xpos[b] + (f.points - anchor) @ R.T
-        np.testing.assert_allclose(xv[f.tied], rigid[f.tied], atol=1e-12)
+        np.testing.assert_allclose(xv[f.tied], rigid[f.tied], atol=1e-4)
     # the report names each piece and the approximation of nu
     report = json.loads((tmp_path / "out" / "conversion_report.json").read_text())
     mat = [e for e in report["entries"] if e["keyword"] == "MAT_ELASTIC"]
@@ -244,7 +289,7 @@ def test_report_lists_flex_pieces_and_lumped_default_is_unchanged(flexed, tmp_pa
     ogden = [e for e in report["entries"] if e["keyword"] == "MAT_OGDEN_RUBBER"]
     assert ogden[0]["status"] == "approximated" and "0.4999 capped at 0.47" in ogden[0]["detail"]
     fig = report["figures"]
-    assert fig["soft_tissue"] == "flex" and fig["flex_pieces"] == 1 and fig["flex_dofs"] == 3 * (12 - 4)
+    assert fig["soft_tissue"] == "flex" and fig["flex_pieces"] == 1 and fig["flex_dofs"] == 3 * 12
     assert fig["model_mass_kg"] == pytest.approx(fig["deck_mass_kg"], rel=1e-6)
     # lumped stays the default: no flex; discrete-Newton (joint laws implicit in position)
     lumped = convert(d / "deck.k", tmp_path / "lumped", name="synthetic")
@@ -282,14 +327,14 @@ def test_interpolated_pin_rule():
     assert FlexOptions(dof="quadratic").cells == 1 and FlexOptions().cells == 2
 
 
-def _pendulum_with_expanded_flex(young: float) -> tuple[mujoco.MjModel, list[tuple[int, float, np.ndarray]]]:
+def _pendulum_with_flex(young: float) -> tuple[mujoco.MjModel, list[tuple[int, float, np.ndarray]]]:
     """A 1 kg bone on a hinge (y) at the world origin, and a 0.1 m cube of tissue 0.3-0.4 m out
     along x, one trilinear cell pinned to the bone at three corners, written as the converter
-    writes an interpolated flex (:func:`mjcf._expanded_flex`)."""
+    writes an interpolated flex (world sliders, pins as connects: :mod:`hbm_mujoco.convert.mjcf`)."""
     import xml.etree.ElementTree as ET
 
     from hbm_mujoco.convert.flex import hex_tets
-    from hbm_mujoco.convert.mjcf import _expanded_flex
+    from hbm_mujoco.convert.mjcf import _flexcomp, flex_node_body
     from hbm_mujoco.convert.spec import FlexSpec
 
     corners = np.array([[x, y, z] for x in (0.3, 0.4) for y in (-0.05, 0.05) for z in (-0.05, 0.05)])
@@ -297,26 +342,28 @@ def _pendulum_with_expanded_flex(young: float) -> tuple[mujoco.MjModel, list[tup
     tets, _ = hex_tets(corners, hexa)
     f = FlexSpec(name="cube", body="bone", part_ids=[1], points=corners, elements=tets, node_rows=np.arange(8),
                  pinned=np.array([0, 1, 2]), tied=np.array([0, 1, 2]), dof="trilinear", cellcount=np.array([1, 1, 1]),
-                 mass=2.0, young=young, poisson=0.3, poisson_deck=0.3, damping=0.01, radius=0.001, dofs=15)
+                 mass=2.0, young=young, poisson=0.3, poisson_deck=0.3, damping=0.01, radius=0.001, dofs=24)
     root = ET.fromstring('<mujoco><option integrator="discrete" timestep="1e-4"/><worldbody><body name="bone">'
                          '<joint name="h" type="hinge" axis="0 1 0"/><geom type="box" size=".02 .02 .02" pos="0.3 0 0" '
-                         'mass="1" contype="0" conaffinity="0"/></body></worldbody><deformable/></mujoco>')
-    nodes = _expanded_flex(root.find("deformable"), f, np.zeros(3))
-    root.find("worldbody").extend(nodes)
+                         'mass="1" contype="0" conaffinity="0"/></body></worldbody><equality/></mujoco>')
+    _flexcomp(root.find("worldbody"), f, np.zeros(3), pinned=False)
+    for node in f.pinned:
+        ET.SubElement(root.find("equality"), "connect", body1=flex_node_body(f, node), body2="bone", anchor="0 0 0",
+                      solref="0.0002 1")
     model = mujoco.MjModel.from_xml_string(ET.tostring(root, encoding="unicode"))
-    free = [(b, float(model.body_mass[b]), model.body_pos[b].copy()) for b in range(model.nbody)
-            if model.body_parentid[b] == 0 and model.body(b).name.startswith("cube_")]
-    return model, free
+    nodes = [(b, float(model.body_mass[b]), model.body_pos[b].copy()) for b in range(model.nbody)
+             if model.body_parentid[b] == 0 and model.body(b).name.startswith("cube_")]
+    return model, nodes
 
 
 def test_interpolated_flex_swings_as_the_rigid_body_in_the_stiff_limit():
-    """The written layout (pinned nodes on the bone, free nodes on world sliders): with a stiff
-    tissue (E = 30 MPa), 0.3 s of swinging under gravity from horizontal ends where the rigid
-    pendulum of the same masses ends (a compound pendulum built from point masses, no flex); a
-    soft tissue (30 kPa) lags behind it. MuJoCo's own flexcomp, free nodes sliding in the bone's
-    frame, ended 3.5 % short in the stiff limit (MuJoCo 4.0.1)."""
-    model, free = _pendulum_with_expanded_flex(3e7)
-    assert len(free) == 5 and sum(m for _, m, _ in free) == pytest.approx(2.0, rel=1e-9)
+    """The written layout (grid nodes on world sliders, the pinned ones held by connects): with a
+    stiff tissue (E = 30 MPa), 0.3 s of swinging under gravity from horizontal ends where the
+    rigid pendulum of the same masses ends (a compound pendulum built from point masses at the
+    nodes, no flex); a soft tissue (30 kPa) lags behind it. MuJoCo's own flexcomp, free nodes
+    sliding in the bone's frame, ended 3.5 % short in the stiff limit (MuJoCo 4.0.1)."""
+    model, free = _pendulum_with_flex(3e7)
+    assert len(free) == 8 and sum(m for _, m, _ in free) == pytest.approx(2.0, rel=1e-9)
     for b, _, _ in free:  # world sliders along x, y, z
         j = model.body_jntadr[b]
         assert model.body_jntnum[b] == 3 and all(model.jnt_type[j + k] == mujoco.mjtJoint.mjJNT_SLIDE for k in range(3))
@@ -336,5 +383,5 @@ def test_interpolated_flex_swings_as_the_rigid_body_in_the_stiff_limit():
     reference = swing(rigid)
     assert reference > 1.0  # it swung down past 57 degrees
     assert swing(model) == pytest.approx(reference, abs=1e-3)
-    soft, _ = _pendulum_with_expanded_flex(3e4)
+    soft, _ = _pendulum_with_flex(3e4)
     assert abs(swing(soft) - reference) > 0.01
