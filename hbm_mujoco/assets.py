@@ -17,10 +17,10 @@ MESH_DIR = REPO_ROOT / "meshes"
 SHARED_DIR = REPO_ROOT.parent / "shared"
 
 # The embedded deck with deformable soft tissue: the converter's options for a flex model that the
-# load cases run at about 1.4 times the lumped model's cost (benchmarks/tasks.py --soft-tissue flex:
-# frontal sled 22-24 against 17 ms wall per simulated ms, Newton solver).
+# load cases can afford (benchmarks/tasks.py --soft-tissue flex: the frontal sled at about twice the
+# lumped model's cost, Newton solver; README "Benchmarks").
 # Why these: the converter's flex defaults make 117 pieces of 2-cell grids (4 656 dofs, ~300 times too
 # slow); pieces under 3 kg lumped and one trilinear cell each leave the four heaviest (both thighs, the
-# abdominal cavity, the lower torso: 16.9 kg, 60 dofs) deformable, with the flesh surface of the
-# lumped pieces kept in their bones' hulls for the seat and belts.
+# abdominal cavity, the lower torso: 16.9 kg, 4 x 8 grid nodes, 96 dofs) deformable, with the flesh
+# surface of the lumped pieces kept in their bones' hulls for the seat and belts.
 FLEX_CONVERSION = {"soft_tissue": "flex", "flex_dof": "trilinear", "flex_min_mass": 3.0, "flex_cells": 1}
