@@ -1,4 +1,4 @@
-"""The kinematic tree: a spanning tree of the joint graph, rooted where the mass matrix is sparsest.
+"""The kinematic tree: a spanning tree of the joint graph, rooted at the pelvis unless another body is far cheaper.
 
 MuJoCo models are trees. Joints of the deck that would close a loop (ribs to sternum,
 clavicle to scapula) are kept as equality constraints; bodies that no joint reaches get a
@@ -7,11 +7,12 @@ free joint of their own, and the report says so.
 Why the root matters: MuJoCo's joint-space mass matrix couples each degree of freedom with all
 the dofs between it and the root, and a human body's spine is a long chain of 6-dof joints. Rooted
 at the pelvis, the embedded F50 has dofs 132 deep (the skull) and 16 405 mass-matrix nonzeros;
-rooted at mid-thorax (T8), 72 deep and 8 005. The factorisations of every step (the mass matrix,
-the Newton solver's Hessian) scale with the sum of the squared depths (1.42 M against 0.35 M), and
-the lumped frontal sled ran in 6.2 ms of wall time per simulated ms against 12.4 (2-core AMD EPYC,
-2026-12-13). The physics is the same: a joint seen from its other body keeps its coordinates'
-meaning (:func:`reverse_dofs`).
+rooted at mid-thorax (T7, :func:`pick_root`'s choice), 76 deep and 7 849. The factorisations of
+every step (the mass matrix, the Newton solver's Hessian) scale with the sum of the squared depths
+(1.42 M against 0.34 M), and the lumped frontal sled took 0.43-0.59 of the time (interleaved runs;
+6.8-7.3 ms of wall time per simulated ms against 11.7-12.6; 2-core AMD EPYC, 2026-12-13). The
+physics is the same: a joint seen from its other body keeps its coordinates' meaning
+(:func:`reverse_dofs`).
 """
 
 from __future__ import annotations
