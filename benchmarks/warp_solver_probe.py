@@ -1,7 +1,8 @@
 """MuJoCo Warp's Newton and CG solvers on the frontal scene (GPU machine): speed and NaN worlds.
 
-Why: on the mid-thorax-rooted F50 (2026-12-13), float32 Newton steps gave NaN in a few of 4 096
-identical worlds of the probe and in sweep variants; CG needs no factorisation. Runs the saved
+Why: on the mid-thorax-rooted F50 (2026-12-13), float32 Newton steps gave NaN in 4 of 4 096
+identical worlds of warp_gpu_probe.py's timing loop, in sweep variants, and here in 879 of 1 024
+(H100); CG, which needs no factorisation, in none (docs/sweep.md). Runs the saved
 scene (``warp_gpu_probe.py --save``) for ``steps`` steps in ``nworld`` worlds with each solver, the
 task's per-step gravity and belt controls replayed, and prints the step rate and how many worlds
 are not finite at the end.
