@@ -10,6 +10,7 @@ single-threaded here, so this is one core.
     python benchmarks/tasks.py                      # all tasks, default durations
     python benchmarks/tasks.py --tasks frontal_sled --duration-ms 50
     python benchmarks/tasks.py --tasks frontal_sled --soft-tissue flex   # deformable soft tissue
+    python benchmarks/tasks.py --tasks frontal_sled --soft-tissue flex --repeat 5   # median of 5 runs
 """
 
 from __future__ import annotations
@@ -31,7 +32,10 @@ from hbm_mujoco import tasks  # noqa: E402
 from hbm_mujoco.tasks.common import frozen_heap  # noqa: E402
 
 
-def measure(name: str, duration_ms: float | None, cache: Path, model: Path | None = None) -> dict:
+def measure(name: str, duration_ms: float | None, cache: Path, model: Path | None = None, repeat: int = 1) -> dict:
+    """Build and settle once, then run the test phase ``repeat`` times (reset in between): the
+    figure is the median of the runs, with the fastest and slowest (on a shared machine the same
+    run's time varies by up to ~60 %)."""
     options = {"cache_dir": cache}
     if model is not None:
         options["model"] = model
@@ -40,19 +44,22 @@ def measure(name: str, duration_ms: float | None, cache: Path, model: Path | Non
     t0 = time.perf_counter()
     env = tasks.load(name, **options)
     build = time.perf_counter() - t0
-    steps = 0
-    with frozen_heap():  # as hbm-mujoco run steps
-        ts = env.reset()
-        t1 = time.perf_counter()
-        while not ts.last():
-            ts = env.step(np.zeros(0))
-            steps += 1
-        wall = time.perf_counter() - t1
+    walls = []
+    for _ in range(repeat):
+        steps = 0
+        with frozen_heap():  # as hbm-mujoco run steps
+            ts = env.reset()
+            t1 = time.perf_counter()
+            while not ts.last():
+                ts = env.step(np.zeros(0))
+                steps += 1
+            walls.append(time.perf_counter() - t1)
     sim_ms = steps * env.physics.model.opt.timestep * 1e3
-    return {"task": name, "simulated_ms": round(sim_ms, 3), "wall_s": round(wall, 3),
-            "wall_ms_per_sim_ms": round(wall * 1e3 / sim_ms, 2), "build_and_settle_s": round(build, 2),
-            "timestep_ms": env.physics.model.opt.timestep * 1e3, "nv": int(env.physics.model.nv),
-            "nflex": int(env.physics.model.nflex)}
+    per = [w * 1e3 / sim_ms for w in walls]
+    return {"task": name, "simulated_ms": round(sim_ms, 3), "wall_s": round(float(np.median(walls)), 3),
+            "wall_ms_per_sim_ms": round(float(np.median(per)), 2), "runs_ms_per_sim_ms": [round(x, 2) for x in per],
+            "build_and_settle_s": round(build, 2), "timestep_ms": env.physics.model.opt.timestep * 1e3,
+            "nv": int(env.physics.model.nv), "nflex": int(env.physics.model.nflex)}
 
 
 def reference_workload_ms() -> float:
@@ -82,6 +89,7 @@ def main() -> None:
     ap.add_argument("--tasks", nargs="*", default=list(tasks.TASKS))
     ap.add_argument("--duration-ms", type=float)
     ap.add_argument("--json", type=Path)
+    ap.add_argument("--repeat", type=int, default=1, help="timed runs of each test phase (median reported; default 1)")
     ap.add_argument("--soft-tissue", choices=("lumped", "flex"), default="lumped",
                     help="lumped: the embedded mjcf/; flex: the embedded deck converted with assets.FLEX_CONVERSION")
     args = ap.parse_args()
@@ -96,12 +104,12 @@ def main() -> None:
             model = convert(DECK_DIR / "run_HBMMJ_F50.key", Path(cache) / "flex", name="hbm_f50_flex",
                             **FLEX_CONVERSION).xml
         for name in args.tasks:
-            rows.append(measure(name, args.duration_ms, Path(cache), model))
+            rows.append(measure(name, args.duration_ms, Path(cache), model, max(1, args.repeat)))
             r = rows[-1]
+            runs = f"; runs {min(r['runs_ms_per_sim_ms'])}-{max(r['runs_ms_per_sim_ms'])}" if args.repeat > 1 else ""
             print(f"{r['task']:14s} {r['simulated_ms']:8.1f} ms simulated in {r['wall_s']:7.2f} s: "
                   f"{r['wall_ms_per_sim_ms']:6.2f} ms wall per simulated ms (nv {r['nv']}, {r['nflex']} flex, "
-                  f"dt {r['timestep_ms']} ms; "
-                  f"build + settle {r['build_and_settle_s']} s)")
+                  f"dt {r['timestep_ms']} ms; build + settle {r['build_and_settle_s']} s{runs})")
     cpu = next((ln.split(":", 1)[1].strip() for ln in open("/proc/cpuinfo") if ln.startswith("model name")), "?") \
         if Path("/proc/cpuinfo").exists() else platform.processor()
     machine = f"{platform.platform()}, Python {platform.python_version()}, {os.cpu_count()} CPUs ({cpu})"
