@@ -51,6 +51,13 @@ def _with_absolute_meshdir(xml: str) -> str:
     return re.sub(r'meshdir="[^"]*"', f'meshdir="{MESH_DIR}"', xml, count=1)
 
 
+def _write_model(out: Path, xml: str) -> Path:
+    """A variant's MJCF text as out/model.xml, its meshes read from the repository's meshes/."""
+    path = out / "model.xml"
+    path.write_text(_with_absolute_meshdir(xml))
+    return path
+
+
 def cv_hinge(k: float, out: Path) -> Path:
     from hbm_mujoco.occupant.model import bone_key
     from hbm_mujoco.occupant.posture import build_posture
@@ -68,9 +75,7 @@ def cv_hinge(k: float, out: Path) -> Path:
 
     xml, n = CV_BALL.subn(hinge, MODEL.read_text())
     assert n == 24, f"expected 24 costovertebral balls, found {n}"
-    path = out / "model.xml"
-    path.write_text(_with_absolute_meshdir(xml))
-    return path
+    return _write_model(out, xml)
 
 
 def cv_ball(k: float, out: Path) -> Path:
@@ -78,17 +83,13 @@ def cv_ball(k: float, out: Path) -> Path:
     pose (the deck has no stiffness for these joints; IRC-17-60 ref. [34] is not in the reference set)."""
     xml, n = CV_BALL.subn(lambda m: f'<joint name="{m.group(1)}" type="ball" stiffness="{k:g}" />', MODEL.read_text())
     assert n == 24, f"expected 24 costovertebral balls, found {n}"
-    path = out / "model.xml"
-    path.write_text(_with_absolute_meshdir(xml))
-    return path
+    return _write_model(out, xml)
 
 
 def ribs_welded(out: Path) -> Path:
     xml, n = re.subn(r'\s*' + CV_BALL.pattern, "", MODEL.read_text())
     assert n == 24, f"expected 24 costovertebral balls, found {n}"
-    path = out / "model.xml"
-    path.write_text(_with_absolute_meshdir(xml))
-    return path
+    return _write_model(out, xml)
 
 
 def stops_x10(out: Path) -> Path:
@@ -136,17 +137,13 @@ def loop_joint_hard(out: Path) -> Path:
     ``connect``) with a 0.2 ms time constant instead of MuJoCo's default 20 ms."""
     xml, n = re.subn(r'(<connect name="Sternoclavicular_R_\d+"[^/]*?)\s*/>', r'\1 solref="0.0002 1" />', MODEL.read_text())
     assert n == 1, f"expected 1 loop-closing sternoclavicular connect, found {n}"
-    path = out / "model.xml"
-    path.write_text(_with_absolute_meshdir(xml))
-    return path
+    return _write_model(out, xml)
 
 
 def ac_welded(out: Path) -> Path:
     xml, n = re.subn(r'\s*<joint name="Acromioclavicular_[LR]_\d+" type="ball" />', "", MODEL.read_text())
     assert n == 2, f"expected 2 acromioclavicular balls, found {n}"
-    path = out / "model.xml"
-    path.write_text(_with_absolute_meshdir(xml))
-    return path
+    return _write_model(out, xml)
 
 
 def clavicle_ring(out: Path):

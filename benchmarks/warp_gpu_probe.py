@@ -95,6 +95,22 @@ def sum_trace(a: dict, b: dict) -> dict:
     return out
 
 
+def load_saved(task: str, solver=None):
+    """The scene ``--save`` wrote as .devw/TASK.mjb/.npz: (the saved arrays, the model, its data in
+    the settled state after a forward pass); ``solver`` (an mjtSolver) replaces the model's."""
+    import mujoco
+
+    saved = np.load(OUT_DIR / f"{task}.npz")
+    m = mujoco.MjModel.from_binary_path(str(OUT_DIR / f"{task}.mjb"))
+    if solver is not None:
+        m.opt.solver = solver
+    d = mujoco.MjData(m)
+    d.qpos[:], d.qvel[:] = saved["qpos"], saved["qvel"]
+    m.opt.gravity[:] = saved["gravity0"]
+    mujoco.mj_forward(m, d)
+    return saved, m, d
+
+
 def probe(task: str, steps: int, worlds: list[int], trace: bool = False) -> None:
     """Replay ``steps`` (at most the saved number) in one world, then time ``worlds``."""
     import mujoco
@@ -102,12 +118,7 @@ def probe(task: str, steps: int, worlds: list[int], trace: bool = False) -> None
 
     import mujoco_warp as mjw
 
-    saved = np.load(OUT_DIR / f"{task}.npz")
-    m = mujoco.MjModel.from_binary_path(str(OUT_DIR / f"{task}.mjb"))
-    d = mujoco.MjData(m)
-    d.qpos[:], d.qvel[:] = saved["qpos"], saved["qvel"]
-    m.opt.gravity[:] = saved["gravity0"]
-    mujoco.mj_forward(m, d)
+    saved, m, d = load_saved(task)
     rec = {"task": task, "nv": m.nv, "ngeom": m.ngeom, "ntendon": m.ntendon, "integrator": int(m.opt.integrator),
            "solver": int(m.opt.solver), "warp": wp.config.version, "mujoco": mujoco.__version__,
            "device": str(wp.get_device())}

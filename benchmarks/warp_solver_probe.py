@@ -19,7 +19,9 @@ from pathlib import Path
 
 import numpy as np
 
-OUT_DIR = Path(__file__).resolve().parents[1] / ".devw"
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+
+from warp_gpu_probe import load_saved  # noqa: E402  (the same saved scene)
 
 
 def main(task: str, steps: int, nworld: int) -> None:
@@ -28,17 +30,11 @@ def main(task: str, steps: int, nworld: int) -> None:
 
     import mujoco_warp as mjw
 
-    saved = np.load(OUT_DIR / f"{task}.npz")
-    steps = min(steps, len(saved["gravity"]))
     for solver in (mujoco.mjtSolver.mjSOL_NEWTON, mujoco.mjtSolver.mjSOL_CG):
-        m = mujoco.MjModel.from_binary_path(str(OUT_DIR / f"{task}.mjb"))
-        m.opt.solver = solver
+        saved, m, d = load_saved(task, solver)
+        steps = min(steps, len(saved["gravity"]))
         if solver == mujoco.mjtSolver.mjSOL_CG:
             m.opt.tolerance = max(float(m.opt.tolerance), 1e-6)
-        d = mujoco.MjData(m)
-        d.qpos[:], d.qvel[:] = saved["qpos"], saved["qvel"]
-        m.opt.gravity[:] = saved["gravity0"]
-        mujoco.mj_forward(m, d)
         mw = mjw.put_model(m)
         dw = mjw.put_data(m, d, nworld=nworld, nconmax=64, njmax=600)
 
