@@ -11,6 +11,7 @@ single-threaded here, so this is one core.
     python benchmarks/tasks.py --tasks frontal_sled --duration-ms 50
     python benchmarks/tasks.py --tasks frontal_sled --soft-tissue flex   # deformable soft tissue
     python benchmarks/tasks.py --tasks frontal_sled --soft-tissue flex --repeat 5   # median of 5 runs
+    python benchmarks/tasks.py --tasks frontal_sled --compare OLD.xml NEW.xml --repeat 3   # interleaved
 """
 
 from __future__ import annotations
@@ -32,6 +33,34 @@ from hbm_mujoco import tasks  # noqa: E402
 from hbm_mujoco.tasks.common import frozen_heap  # noqa: E402
 
 
+def timed_run(env) -> tuple[float, float]:
+    """One timed test phase of a built environment, stepped as ``hbm-mujoco run`` steps it (the
+    reset is not timed): (wall s, simulated ms)."""
+    steps = 0
+    with frozen_heap():
+        ts = env.reset()
+        t1 = time.perf_counter()
+        while not ts.last():
+            ts = env.step(np.zeros(0))
+            steps += 1
+        wall = time.perf_counter() - t1
+    return wall, steps * env.physics.model.opt.timestep * 1e3
+
+
+def compare(name: str, models: list[Path], rounds: int, duration_ms: float | None, cache: Path) -> None:
+    """The same task on several models, their timed runs interleaved round by round (on a shared
+    machine whose speed drifts by tens of percent, only runs made in the same minutes compare):
+    each model's median and its ratio to the first model's, round by round."""
+    options = {"cache_dir": cache, **({"duration_ms": duration_ms} if duration_ms is not None else {})}
+    envs = [tasks.load(name, model=mdl, **options) for mdl in models]
+    per = np.array([[w * 1e3 / ms for w, ms in map(timed_run, envs)] for _ in range(rounds)])
+    for j, mdl in enumerate(models):
+        ratio = per[:, j] / per[:, 0]
+        print(f"{name} {mdl}: median {np.median(per[:, j]):.2f} ms wall per simulated ms (runs "
+              f"{per[:, j].min():.2f}-{per[:, j].max():.2f}); against the first model, round by round "
+              f"{ratio.min():.2f}-{ratio.max():.2f}")
+
+
 def measure(name: str, duration_ms: float | None, cache: Path, model: Path | None = None, repeat: int = 1) -> dict:
     """Build and settle once, then run the test phase ``repeat`` times (reset in between): the
     figure is the median of the runs, with the fastest and slowest (on a shared machine the same
@@ -44,17 +73,9 @@ def measure(name: str, duration_ms: float | None, cache: Path, model: Path | Non
     t0 = time.perf_counter()
     env = tasks.load(name, **options)
     build = time.perf_counter() - t0
-    walls = []
-    for _ in range(repeat):
-        steps = 0
-        with frozen_heap():  # as hbm-mujoco run steps
-            ts = env.reset()
-            t1 = time.perf_counter()
-            while not ts.last():
-                ts = env.step(np.zeros(0))
-                steps += 1
-            walls.append(time.perf_counter() - t1)
-    sim_ms = steps * env.physics.model.opt.timestep * 1e3
+    walls = [timed_run(env) for _ in range(repeat)]
+    sim_ms = walls[0][1]
+    walls = [w for w, _ in walls]
     per = [w * 1e3 / sim_ms for w in walls]
     return {"task": name, "simulated_ms": round(sim_ms, 3), "wall_s": round(float(np.median(walls)), 3),
             "wall_ms_per_sim_ms": round(float(np.median(per)), 2), "runs_ms_per_sim_ms": [round(x, 2) for x in per],
@@ -90,9 +111,17 @@ def main() -> None:
     ap.add_argument("--duration-ms", type=float)
     ap.add_argument("--json", type=Path)
     ap.add_argument("--repeat", type=int, default=1, help="timed runs of each test phase (median reported; default 1)")
+    ap.add_argument("--compare", nargs="+", type=Path, metavar="MJCF",
+                    help="time the tasks on these models, runs interleaved (--repeat rounds), and stop")
     ap.add_argument("--soft-tissue", choices=("lumped", "flex"), default="lumped",
                     help="lumped: the embedded mjcf/; flex: the embedded deck converted with assets.FLEX_CONVERSION")
     args = ap.parse_args()
+    if args.compare:
+        with tempfile.TemporaryDirectory() as cache:
+            for name in args.tasks:
+                compare(name, args.compare, max(1, args.repeat), args.duration_ms, Path(cache))
+        print(f"reference workload (fixed 120-link chain, discrete): {reference_workload_ms():.3f} ms/step")
+        return
     rows = []
     ref_before = reference_workload_ms()
     with tempfile.TemporaryDirectory() as cache:
