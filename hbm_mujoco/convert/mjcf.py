@@ -21,8 +21,8 @@ Conventions of the written model:
   on world sliders it matches it (tests/convert/test_flex.py). And MuJoCo assembles the stiffness
   of a flex on a moving bone through the bone's whole chain of ancestor dofs: the F50 frontal sled
   took 20 ms of wall time per simulated ms with the flexcomp (pelvis root; 68-72 rooted at
-  mid-thorax), 0.63-0.66 of that on world sliders (interleaved runs, mid-thorax root; 2-core AMD
-  EPYC, 2026-12-13). Its elasticity is
+  mid-thorax), 0.63-0.70 of that on world sliders (benchmarks/tasks.py --compare, mid-thorax
+  root; 2-core AMD EPYC, 2026-12-13). Its elasticity is
   integrated only by ``integrator="discrete"`` (MuJoCo 4.0 rejects implicit/implicitfast for
   flex elasticity). Solver: CG for many flex dofs (2-20x faster than Newton on soft 3D flex, and
   the one MJX-Warp needs for flexes pinned to articulated bodies), Newton for a few (see

@@ -9,7 +9,7 @@ the dofs between it and the root, and a human body's spine is a long chain of 6-
 at the pelvis, the embedded F50 has dofs 132 deep (the skull) and 16 405 mass-matrix nonzeros;
 rooted at mid-thorax (T7, :func:`pick_root`'s choice), 76 deep and 7 849. The factorisations of
 every step (the mass matrix, the Newton solver's Hessian) scale with the sum of the squared depths
-(1.42 M against 0.34 M), and the lumped frontal sled took 0.43-0.59 of the time (interleaved runs;
+(1.42 M against 0.34 M), and the lumped frontal sled took 0.43-0.59 of the time (benchmarks/tasks.py --compare;
 6.8-7.3 ms of wall time per simulated ms against 11.7-12.6; 2-core AMD EPYC, 2026-12-13). The
 physics is the same: a joint seen from its other body keeps its coordinates' meaning
 (:func:`reverse_dofs`).
