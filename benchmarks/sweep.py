@@ -19,6 +19,13 @@ with what the machine's cores give when all of them run single runs.
     python benchmarks/sweep.py --n 8
     python benchmarks/sweep.py --n 16 --threads 2 --chunk 16
     python benchmarks/sweep.py --engine warp --n 1024 --chunk 1024 [--timestep 5e-4]   # GPU machine
+    python benchmarks/sweep.py --engine warp --n 1024 --chunk 1024 --no-single --repeat 2 [--law-tendons]
+
+``--repeat 2`` runs the sweep twice in one process: the second run has every GPU kernel
+compiled, the steady state of a user's later sweeps (Warp also caches kernels on disk). Each
+chunk's ``chunks`` entry gives the Warp engine's phases (setup, compile and capture, stepping,
+sampling, s) and how it ran the joint laws (``tables``: sweep/law_tables.py; ``--law-tendons``
+keeps the converter's tendons, for comparison).
 """
 
 from __future__ import annotations
@@ -109,8 +116,16 @@ def main() -> int:
                     help="physics step (s) as a [study.options] entry (default: the task's 1e-4; docs/sweep.md)")
     ap.add_argument("--soft-tissue", choices=("lumped", "flex"), default="lumped",
                     help="lumped: the embedded mjcf/; flex: the embedded deck converted with assets.FLEX_CONVERSION")
+    ap.add_argument("--repeat", type=int, default=1,
+                    help="run the sweep N times in one process (the first compiles the GPU kernels)")
+    ap.add_argument("--law-tendons", action="store_true",
+                    help="warp engine: keep the joint laws as tendons (default: per-joint tables, law_tables)")
     args = ap.parse_args()
+    if args.law_tendons:
+        from hbm_mujoco.sweep import engines
+        from hbm_mujoco.sweep.warp_engine import WarpEngine
 
+        engines._warp = lambda allow_cpu=False: WarpEngine(allow_cpu=allow_cpu, law_tables=False)
 
     from hbm_mujoco import sweep
     from hbm_mujoco.sweep.runner import _run_group, build_scene
@@ -144,18 +159,25 @@ def main() -> int:
         t0 = time.perf_counter()
         single_run()
         single_before = time.perf_counter() - t0
-    with tempfile.TemporaryDirectory() as tmp:
-        t0 = time.perf_counter()
-        summary = sweep.run_sweep(study, Path(tmp) / "sweep", cache_dir=args.cache_dir, chunk=args.chunk,
-                                  nthread=args.threads, progress=True, engine=args.engine)
-        wall = time.perf_counter() - t0
-        df = sweep.read_results(Path(tmp) / "sweep")
+    walls, chunks = [], []
+    for _ in range(max(1, args.repeat)):
+        with tempfile.TemporaryDirectory() as tmp:
+            t0 = time.perf_counter()
+            summary = sweep.run_sweep(study, Path(tmp) / "sweep", cache_dir=args.cache_dir, chunk=args.chunk,
+                                      nthread=args.threads, progress=True, engine=args.engine)
+            walls.append(time.perf_counter() - t0)
+            chunks.append(summary.get("chunks", []))
+            df = sweep.read_results(Path(tmp) / "sweep")
+    wall = walls[-1]  # the last run: kernels compiled and cached
     out = {"machine": f"{cpu_model()}, {cores} cores",
            "load_average_at_start": load0, "variants": args.n, "duration_ms": args.duration_ms,
            "timestep_s": study.task_options().get("timestep", "task default"),
            "engine": summary["engines"], "ok": summary["ok"], "failed": summary["failed"],
            "scene_build_s": round(build_s, 2), "sweep_wall_s": round(wall, 2),
-           "variants_per_s": round(args.n / wall, 4), "variants_per_min": round(60 * args.n / wall, 1)}
+           "variants_per_s": round(args.n / wall, 4), "variants_per_min": round(60 * args.n / wall, 1),
+           "sweep_walls_s": [round(w, 2) for w in walls],
+           "chunks": [[{k: (round(v, 2) if isinstance(v, float) else v) for k, v in c.items()} for c in run]
+                      for run in chunks]}
     if not args.no_single:
         # the single run of variant 0 before and after the sweep (the machine may be shared: the mean of both)
         single_s = [single_before]

@@ -37,3 +37,26 @@ def restraint_ctrl(ten_length: wp.array2d(dtype=float), ten_velocity: wp.array2d
                     done = 1
         c = -force / k
     ctrl[w, actuator[i]] = c
+
+
+@wp.kernel
+def joint_laws(qpos: wp.array2d(dtype=float), joint: wp.array(dtype=int), qpos_adr: wp.array(dtype=int),
+               dof_adr: wp.array(dtype=int), breaks: wp.array3d(dtype=float), slope: wp.array3d(dtype=float),
+               offset: wp.array3d(dtype=float), metric: wp.array3d(dtype=float),
+               qfrc_applied: wp.array2d(dtype=float), jnt_stiffness: wp.array2d(dtype=float),
+               qpos_spring: wp.array2d(dtype=float)):
+    """``law_tables.LawTables`` for every world and law joint, before a step: the law's force
+    as ``qfrc_applied``, and a joint spring of the law's metric stiffness resting at the joint's
+    coordinate now (no force; the discrete integrator's implicit term). Tables with one world
+    are shared by all."""
+    w, j = wp.tid()
+    tw = w % breaks.shape[0]
+    qa = qpos_adr[j]
+    q = qpos[w, qa]
+    seg = int(0)
+    for b in range(breaks.shape[2]):
+        if breaks[tw, j, b] <= q:
+            seg = b + 1
+    qfrc_applied[w, dof_adr[j]] = slope[tw, j, seg] * q + offset[tw, j, seg]
+    jnt_stiffness[w, joint[j]] = metric[tw, j, seg]
+    qpos_spring[w, qa] = q

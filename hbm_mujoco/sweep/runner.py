@@ -204,8 +204,9 @@ def _study_from_dict(d: dict) -> Study:
 
 
 def _run_group(study: Study, opts: dict, variants: list[Variant], engine_name: str, nthread: int, cache_dir,
-               chunk: int, progress=None, scene=None):
-    """Run the variants of one task-option group; yields (rows) per chunk."""
+               chunk: int, progress=None, scene=None, chunk_log: list | None = None):
+    """Run the variants of one task-option group; yields (rows) per chunk. ``chunk_log`` gets
+    what the engine reports of each chunk (its ``last_run``: representation, phase timings)."""
     if scene is None:
         scene = build_scene(study.task, opts, cache_dir)
     edits = {p.name: resolve_edits(p, scene.model) for p in model_params(study)}
@@ -222,6 +223,8 @@ def _run_group(study: Study, opts: dict, variants: list[Variant], engine_name: s
         good = [v for v in part if all(math.isfinite(x) for x in v.values.values())]
         bad = [v for v in part if v not in good]
         outs = engine.run(scene, good, edits, loading, n, progress, record=record) if good else []
+        if chunk_log is not None and good:
+            chunk_log.append({"engine": engine.name, "variants": len(good), **getattr(engine, "last_run", {})})
         rows = [{**outcome_row(o, v, settle, engine.name), **rate(o, refs, iso)} for o, v in zip(outs, good)]
         for v in bad:
             rows.append(outcome_row(Outcome(v.id, failure="t = 0.00 ms: non-finite parameter value", failure_time=0.0),
@@ -270,6 +273,7 @@ def run_sweep(study: Study | str | Path, out: str | Path, *, engine: str | None 
                bar_format="{l_bar}{bar}| {n:.1f}/{total} [{elapsed}<{remaining}, {rate_noinv_fmt}]")
     ndone = 0
     interrupted = False
+    chunk_log: list[dict] = []
 
     def partial(x: float) -> None:  # fractions of a chunk, as the engine steps
         bar.update(min(x, max(0.0, bar.total - bar.n - 1e-6)))
@@ -284,7 +288,8 @@ def run_sweep(study: Study | str | Path, out: str | Path, *, engine: str | None 
                 first = None
             if ray_address is not None:
                 break
-            for rows in _run_group(study, dict(key), vs, engine, nthread, cache_dir, chunk, partial, scene=first):
+            for rows in _run_group(study, dict(key), vs, engine, nthread, cache_dir, chunk, partial, scene=first,
+                                   chunk_log=chunk_log):
                 writer.add(rows)
                 ndone += len(rows)
                 bar.n = ndone
@@ -304,7 +309,8 @@ def run_sweep(study: Study | str | Path, out: str | Path, *, engine: str | None 
                "failed": int((df["status"] != "ok").sum()) if len(df) else 0,
                "groups": len(groups), "wall_s": round(wall, 3),
                "variants_per_s": round(ndone / wall, 4) if wall > 0 and ndone else 0.0,
-               "engines": sorted(set(df["engine"])) if len(df) else [], "interrupted": interrupted}
+               "engines": sorted(set(df["engine"])) if len(df) else [], "interrupted": interrupted,
+               "chunks": chunk_log}
     meta = json.loads((out / "sweep.json").read_text())
     meta.setdefault("runs", []).append(summary)
     (out / "sweep.json").write_text(json.dumps(_jsonable(meta), indent=1, default=str) + "\n")

@@ -60,7 +60,7 @@ class WarpEngine(Engine):
 
     def __init__(self, *, allow_cpu: bool = False, sample_every: int = SAMPLE_EVERY, nconmax: int = 64,
                  njmax: int | None = None, max_angular_speed: float = 1000.0, max_speed: float = 100.0,
-                 vectorised: bool = True):
+                 vectorised: bool = True, law_tables: bool = True):
         if sample_every < 1:
             raise ValueError(f"sample_every must be >= 1, got {sample_every}")
         self.allow_cpu = allow_cpu
@@ -68,6 +68,8 @@ class WarpEngine(Engine):
         self.nconmax, self.njmax = nconmax, njmax
         self.max_w, self.max_v = max_angular_speed, max_speed
         self.vectorised = vectorised  # the task's channel_values_batch when it has one
+        self.law_tables = law_tables  # joint-law tendons as per-joint tables on the device (law_tables)
+        self.last_run: dict = {}  # what the latest chunk did: law representation, phase timings (s)
 
     # -- what it can run ---------------------------------------------------------------------
     def unsupported(self, scene, edits=None) -> str | None:
@@ -120,16 +122,34 @@ class WarpEngine(Engine):
             # 48 690 world-steps/s (H100; the pelvis-rooted model: Newton 34 060, CG 24 078;
             # benchmarks/warp_solver_probe.py); Warp's Newton also refuses flex pinned to bones
             m.opt.solver, m.opt.tolerance = mujoco.mjtSolver.mjSOL_CG, max(float(m.opt.tolerance), 1e-6)
-        mw = mjw.put_model(m)
+        # the joint-law tendons as tables (exact, law_tables): the device model has none of them
+        laws, m_dev, kept, why_not = self._law_tables(scene, m, rows) if self.law_tables else (None, m, None, "off")
+        self.last_run = {"joint_laws": "tables" if laws is not None else f"tendons ({why_not})"}
+        d_dev = d
+        if laws is not None:
+            d_dev = mujoco.MjData(m_dev)
+            d_dev.qpos[:], d_dev.qvel[:], d_dev.act[:], d_dev.time = d.qpos, d.qvel, d.act, d.time
+            mujoco.mj_forward(m_dev, d_dev)
+        mw = mjw.put_model(m_dev)
         for name, arr in rows.items():
-            self._upload_field(wp, mw, name, arr)
-        for name, arr in self._setconst_outputs(scene, variants, edits, m).items():
+            self._upload_field(wp, mw, name, _on_device_tendons(name, arr, kept, m.ntendon))
+        for name, arr in self._setconst_outputs(scene, variants, edits, m,
+                                                None if laws is None else laws.tendons).items():
             if _batchable(mw, name):
-                self._upload_field(wp, mw, name, arr)
+                self._upload_field(wp, mw, name, _on_device_tendons(name, arr, kept, m.ntendon))
+        law_args = None
+        if laws is not None:
+            q0 = np.repeat(d.qpos[None], n, axis=0)
+            self._upload_field(wp, mw, "qpos_spring", q0)
+            self._upload_field(wp, mw, "jnt_stiffness", np.repeat(m_dev.jnt_stiffness[None], n, axis=0))
+            law_args = [wp.array(a.astype(np.int32), dtype=int, device=mw.qpos_spring.device)
+                        for a in (laws.joints, laws.qpos_adr, laws.dof_adr)]
+            law_args += [wp.array(np.ascontiguousarray(a, np.float32), dtype=float, device=mw.qpos_spring.device)
+                         for a in (laws.breaks, laws.slope, laws.offset, laws.metric)]
         njmax = self.njmax or max(256, 4 * d.nefc + 64)
 
         def fresh_state():
-            return mjw.put_data(m, d, nworld=n, nconmax=self.nconmax, njmax=njmax)
+            return mjw.put_data(m_dev, d_dev, nworld=n, nconmax=self.nconmax, njmax=njmax)
 
         # the buck loading: gravity before step k is the table at step k-1 (legacy-step lag)
         dt = float(m.opt.timestep)
@@ -151,8 +171,15 @@ class WarpEngine(Engine):
             for f in fields:
                 if f == "time":
                     bound[f] = np.full(n, t)
+                elif kept is not None and f.startswith("ten_"):  # the device has the kept tendons only
+                    full = np.full((n,) + np.shape(getattr(d, f)), np.nan)
+                    full[:, kept] = np.asarray(getattr(dw, f).numpy(), float).reshape((n, len(kept)) + full.shape[2:])
+                    bound[f] = full
                 else:
                     bound[f] = np.asarray(getattr(dw, f).numpy(), float).reshape((n,) + np.shape(getattr(d, f)))
+            if laws is not None and "energy" in bound:  # the laws' springs, as MuJoCo counts the tendons'
+                bound["energy"] = bound["energy"].copy()
+                bound["energy"][:, 0] += laws.energy(bound["qpos"] if "qpos" in bound else dw.qpos.numpy())
 
         out = [Outcome(v.id) for v in variants]
         alive = np.ones(n, bool)
@@ -182,7 +209,8 @@ class WarpEngine(Engine):
             from hbm_mujoco.tasks.belts import restraint_index
 
             tendons, acts, one_sided, _ = restraint_index(tuple(rs))
-            r_args = [wp.array(tendons.astype(np.int32), dtype=int, device=device),
+            dev_tendons = tendons if kept is None else np.searchsorted(kept, tendons)
+            r_args = [wp.array(dev_tendons.astype(np.int32), dtype=int, device=device),
                       wp.array(acts.astype(np.int32), dtype=int, device=device),
                       wp.array(m.tendon_lengthspring[tendons, 1].astype(np.float32), dtype=float, device=device),
                       wp.array(one_sided.astype(np.int32), dtype=int, device=device)]
@@ -201,6 +229,9 @@ class WarpEngine(Engine):
                        wp.array(end_points, dtype=int, device=device)]
 
         def advance(lead: float) -> None:
+            if law_args is not None:
+                wp.launch(_warp_kernels.joint_laws, dim=(n, len(laws.joints)), inputs=[dw.qpos, *law_args],
+                          outputs=[dw.qfrc_applied, mw.jnt_stiffness, mw.qpos_spring], device=device)
             if r_args is not None:
                 wp.launch(_warp_kernels.restraint_ctrl, dim=(n, len(rs)),
                           inputs=[dw.ten_length, dw.ten_velocity, *r_args, lead], outputs=[dw.ctrl], device=device)
@@ -209,6 +240,7 @@ class WarpEngine(Engine):
         # compile every kernel on a throw-away step, then start from the settled state; on a GPU
         # the steps (and the sampling forward pass) are captured as CUDA graphs (capturing does not
         # run them) and replayed
+        t_setup = time.perf_counter()
         dw = fresh_state()
         advance(0.0)
         mjw.forward(mw, dw)
@@ -232,6 +264,8 @@ class WarpEngine(Engine):
             else:
                 fn()
 
+        t_loop = time.perf_counter()
+        sampling = 0.0
         fresh = True  # the lengths in dw are those of the current state (put_data, a forward pass)
         report_every = max(1, nstep // 200)
         for k in range(nstep):
@@ -250,11 +284,35 @@ class WarpEngine(Engine):
                 run_graph("forward", lambda: mjw.forward(mw, dw))
                 fresh = True
                 wp.synchronize()
+                t_sample = time.perf_counter()
                 sample((k + 1) * dt)
+                sampling += time.perf_counter() - t_sample
             if progress is not None and (k + 1) % report_every == 0:
                 progress(report_every / nstep * n)
-        wall = (time.perf_counter() - t_start) / max(n, 1)
-        return fill_outcomes(out, samples, wall)
+        wp.synchronize()
+        t_end = time.perf_counter()
+        self.last_run.update(worlds=n, steps=nstep, setup_s=t_setup - t_start, compile_s=t_loop - t_setup,
+                             stepping_s=t_end - t_loop - sampling, sampling_s=sampling)
+        return fill_outcomes(out, samples, (t_end - t_start) / max(n, 1))
+
+    @staticmethod
+    def _law_tables(scene, m, rows):
+        """(tables, device model, kept tendon ids, None), or (None, m, None, why) where the
+        joint-law tendons stay tendons (no such tendons, no spec to rebuild from, or laws the
+        tables cannot represent exactly)."""
+        from .law_tables import LawTableError, LawTables, law_tendons, reduced_model
+
+        if not len(law_tendons(m)):
+            return None, m, None, "the model has no joint-law tendons"
+        spec = getattr(scene, "spec", None)
+        if spec is None:
+            return None, m, None, "the scene keeps no MjSpec to rebuild the model from"
+        try:
+            laws = LawTables.from_model(m, rows.get("tendon_stiffness"), rows.get("tendon_lengthspring"))
+            m_dev, kept = reduced_model(m, spec, laws.tendons)
+        except LawTableError as exc:
+            return None, m, None, str(exc)
+        return laws, m_dev, kept, None
 
     @staticmethod
     def _upload_field(wp, mw, name: str, arr: np.ndarray) -> None:
@@ -272,10 +330,17 @@ class WarpEngine(Engine):
         setattr(mw, name, new)
 
     @staticmethod
-    def _setconst_outputs(scene, variants, edits, m) -> dict[str, np.ndarray]:
+    def _setconst_outputs(scene, variants, edits, m, table_tendons=None) -> dict[str, np.ndarray]:
         """Per-variant ``mj_setConst`` results (invweights, subtree masses, ...) that the edits
-        change, (nworld, ...) each; empty when no edit feeds mj_setConst."""
-        if not any(e.needs_setconst for p_edits in edits.values() for e in p_edits):
+        change, (nworld, ...) each; empty when no edit feeds mj_setConst. Stiffness edits of
+        the tendons in ``table_tendons`` (run as law tables) go into the tables instead: they
+        feed only the constant metric's preconditioner here, so they need none (a C model per
+        variant: 2 s for 64 variants)."""
+        def consumed(e) -> bool:
+            return (table_tendons is not None and e.field in ("tendon_stiffness", "tendon_stiffnesspoly")
+                    and e.rows is not None and np.isin(np.atleast_1d(e.rows), table_tendons).all())
+
+        if not any(e.needs_setconst and not consumed(e) for p_edits in edits.values() for e in p_edits):
             return {}
         from .engines import edited_model
 
@@ -297,6 +362,14 @@ class WarpEngine(Engine):
             for j, message in screen_states(m, bound["qpos"][sims], bound["qvel"][sims], bound["cvel"][sims], t,
                                             self.max_w, self.max_v):
                 fail(int(sims[j]), message, t)
+
+
+def _on_device_tendons(name: str, arr: np.ndarray, kept: np.ndarray | None, ntendon: int) -> np.ndarray:
+    """A per-world model field (nworld, ...) for the device model: tendon fields keep only the
+    tendons the device model has (``kept``, when the joint laws run as tables)."""
+    if kept is not None and name.startswith("tendon_") and arr.ndim >= 2 and arr.shape[1] == ntendon:
+        return arr[:, kept]
+    return arr
 
 
 def _batchable(mw, name: str) -> bool:
