@@ -120,12 +120,16 @@ def main() -> int:
                     help="run the sweep N times in one process (the first compiles the GPU kernels)")
     ap.add_argument("--law-tendons", action="store_true",
                     help="warp engine: keep the joint laws as tendons (default: per-joint tables, law_tables)")
+    ap.add_argument("--warp-solver", choices=("CG", "Newton"), default="CG", help="warp engine's solver (default CG)")
+    ap.add_argument("--warp-tolerance", type=float, default=None, help="warp engine's solver tolerance")
+    ap.add_argument("--warp-iterations", type=int, default=None, help="warp engine's solver iteration cap")
     args = ap.parse_args()
-    if args.law_tendons:
-        from hbm_mujoco.sweep import engines
-        from hbm_mujoco.sweep.warp_engine import WarpEngine
+    from hbm_mujoco.sweep import engines
+    from hbm_mujoco.sweep.warp_engine import WarpEngine
 
-        engines._warp = lambda allow_cpu=False: WarpEngine(allow_cpu=allow_cpu, law_tables=False)
+    engines._warp = lambda allow_cpu=False: WarpEngine(
+        allow_cpu=allow_cpu, law_tables=not args.law_tendons, solver=args.warp_solver,
+        tolerance=args.warp_tolerance, iterations=args.warp_iterations)
 
     from hbm_mujoco import sweep
     from hbm_mujoco.sweep.runner import _run_group, build_scene
@@ -176,7 +180,7 @@ def main() -> int:
            "scene_build_s": round(build_s, 2), "sweep_wall_s": round(wall, 2),
            "variants_per_s": round(args.n / wall, 4), "variants_per_min": round(60 * args.n / wall, 1),
            "sweep_walls_s": [round(w, 2) for w in walls],
-           "chunks": [[{k: (round(v, 2) if isinstance(v, float) else v) for k, v in c.items()} for c in run]
+           "chunks": [[{k: (float(f"{v:.4g}") if isinstance(v, float) else v) for k, v in c.items()} for c in run]
                       for run in chunks]}
     if not args.no_single:
         # the single run of variant 0 before and after the sweep (the machine may be shared: the mean of both)

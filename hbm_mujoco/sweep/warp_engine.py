@@ -60,7 +60,8 @@ class WarpEngine(Engine):
 
     def __init__(self, *, allow_cpu: bool = False, sample_every: int = SAMPLE_EVERY, nconmax: int = 64,
                  njmax: int | None = None, max_angular_speed: float = 1000.0, max_speed: float = 100.0,
-                 vectorised: bool = True, law_tables: bool = True):
+                 vectorised: bool = True, law_tables: bool = True, solver: str = "CG",
+                 tolerance: float | None = None, iterations: int | None = None):
         if sample_every < 1:
             raise ValueError(f"sample_every must be >= 1, got {sample_every}")
         self.allow_cpu = allow_cpu
@@ -70,6 +71,9 @@ class WarpEngine(Engine):
         self.vectorised = vectorised  # the task's channel_values_batch when it has one
         self.law_tables = law_tables  # joint-law tendons as per-joint tables on the device (law_tables)
         self.last_run: dict = {}  # what the latest chunk did: law representation, phase timings (s)
+        if solver not in ("CG", "Newton"):
+            raise ValueError(f"solver must be CG or Newton, got {solver!r}")
+        self.solver, self.tolerance, self.iterations = solver, tolerance, iterations
 
     # -- what it can run ---------------------------------------------------------------------
     def unsupported(self, scene, edits=None) -> str | None:
@@ -116,15 +120,22 @@ class WarpEngine(Engine):
                     rows[e.field] = np.repeat(np.asarray(getattr(m, e.field))[None], n, axis=0)
                 for i, v in enumerate(variants):
                     e.apply(rows[e.field][i], v.values[p_name])
-        if m.opt.solver != mujoco.mjtSolver.mjSOL_CG:
-            # CG on the device: MuJoCo Warp's float32 Newton step gave NaN in 879 of 1 024 identical
-            # worlds of the mid-thorax-rooted F50 frontal scene within 300 steps, CG in none, and ran
-            # 48 690 world-steps/s (H100; the pelvis-rooted model: Newton 34 060, CG 24 078;
-            # benchmarks/warp_solver_probe.py); Warp's Newton also refuses flex pinned to bones
+        if self.solver == "CG":
+            # CG on the device by default: MuJoCo Warp's float32 Newton step gave NaN in 879 of 1 024
+            # identical worlds of the mid-thorax-rooted F50 frontal scene within 300 steps, CG in
+            # none, and ran 48 690 world-steps/s (H100; the pelvis-rooted model: Newton 34 060, CG
+            # 24 078; benchmarks/warp_solver_probe.py); Warp's Newton also refuses flex pinned to bones
             m.opt.solver, m.opt.tolerance = mujoco.mjtSolver.mjSOL_CG, max(float(m.opt.tolerance), 1e-6)
+        else:
+            m.opt.solver = mujoco.mjtSolver.mjSOL_NEWTON
+        if self.tolerance is not None:
+            m.opt.tolerance = float(self.tolerance)
+        if self.iterations is not None:
+            m.opt.iterations = int(self.iterations)
         # the joint-law tendons as tables (exact, law_tables): the device model has none of them
         laws, m_dev, kept, why_not = self._law_tables(scene, m, rows) if self.law_tables else (None, m, None, "off")
-        self.last_run = {"joint_laws": "tables" if laws is not None else f"tendons ({why_not})"}
+        self.last_run = {"joint_laws": "tables" if laws is not None else f"tendons ({why_not})",
+                         "solver": self.solver, "tolerance": float(m.opt.tolerance), "iterations": int(m.opt.iterations)}
         d_dev = d
         if laws is not None:
             d_dev = mujoco.MjData(m_dev)
@@ -147,6 +158,7 @@ class WarpEngine(Engine):
             law_args += [wp.array(np.ascontiguousarray(a, np.float32), dtype=float, device=mw.qpos_spring.device)
                          for a in (laws.breaks, laws.slope, laws.offset, laws.metric)]
         njmax = self.njmax or max(256, 4 * d.nefc + 64)
+        t_model = time.perf_counter()
 
         def fresh_state():
             return mjw.put_data(m_dev, d_dev, nworld=n, nconmax=self.nconmax, njmax=njmax)
@@ -265,7 +277,7 @@ class WarpEngine(Engine):
                 fn()
 
         t_loop = time.perf_counter()
-        sampling = 0.0
+        sampling, niter = 0.0, []
         fresh = True  # the lengths in dw are those of the current state (put_data, a forward pass)
         report_every = max(1, nstep // 200)
         for k in range(nstep):
@@ -285,6 +297,7 @@ class WarpEngine(Engine):
                 fresh = True
                 wp.synchronize()
                 t_sample = time.perf_counter()
+                niter.append(dw.solver_niter.numpy()[alive])
                 sample((k + 1) * dt)
                 sampling += time.perf_counter() - t_sample
             if progress is not None and (k + 1) % report_every == 0:
@@ -292,7 +305,12 @@ class WarpEngine(Engine):
         wp.synchronize()
         t_end = time.perf_counter()
         self.last_run.update(worlds=n, steps=nstep, setup_s=t_setup - t_start, compile_s=t_loop - t_setup,
-                             stepping_s=t_end - t_loop - sampling, sampling_s=sampling)
+                             stepping_s=t_end - t_loop - sampling, sampling_s=sampling,
+                             device_model_s=t_model - t_start)
+        if niter:  # the solver iterations of the sampled steps, over the live worlds
+            it = np.concatenate([np.ravel(a) for a in niter]).astype(float)
+            self.last_run.update(solver_iterations_mean=float(it.mean()), solver_iterations_max=int(it.max()),
+                                 solver_iterations_at_limit=float((it >= m.opt.iterations).mean()))
         return fill_outcomes(out, samples, (t_end - t_start) / max(n, 1))
 
     @staticmethod
