@@ -87,21 +87,25 @@ class LawTables:
         joints = np.unique(joint_of)
         members = [np.nonzero(joint_of == j)[0] for j in joints]  # indices into ``tendons``
 
-        per_world = []
-        for w in range(nw):
-            k = k_all[w % len(k_all)][tendons]
-            lo, hi = (ls_all[w % len(ls_all)][tendons, i] for i in (0, 1))
-            per_world.append([_joint_table(k[i], lo[i], hi[i], coef[i]) for i in members])
-        nbreak = max(len(t[0]) for world in per_world for t in world)
+        # the breakpoints and the springs stretched in each segment depend on the dead bands only:
+        # one structure for all worlds unless the dead bands themselves vary (then one a world)
+        ls_laws = ls_all[:, tendons]
+        shared = bool(np.all(ls_laws == ls_laws[:1]))
+        structures = [_structure(ls_laws[0, :, 0], ls_laws[0, :, 1], coef, members)] if shared else \
+            [_structure(ls_laws[w % len(ls_laws), :, 0], ls_laws[w % len(ls_laws), :, 1], coef, members)
+             for w in range(nw)]
+        nbreak = max(st[0].shape[1] for st in structures)
         shape = (nw, len(joints))
         breaks = np.full(shape + (nbreak,), np.inf)
         seg = {name: np.zeros(shape + (nbreak + 1,)) for name in ("slope", "offset", "metric", "energy0")}
-        for w, world in enumerate(per_world):
-            for j, (bk, columns) in enumerate(world):
-                breaks[w, j, :len(bk)] = bk
-                for name, values in columns.items():
-                    seg[name][w, j, :len(values)] = values
-                    seg[name][w, j, len(values):] = values[-1]  # padding: the last segment goes on
+        k_laws = np.broadcast_to(k_all[:, tendons], (nw, len(tendons)))
+        for i, st in enumerate(structures):
+            worlds = slice(None) if shared else slice(i, i + 1)
+            bk, columns = st[0], _columns(k_laws[worlds], *st[1:])
+            breaks[worlds, :, :bk.shape[1]] = bk
+            for name, values in columns.items():
+                seg[name][worlds, :, :values.shape[2]] = values
+                seg[name][worlds, :, values.shape[2]:] = values[:, :, -1:]  # padding: the last segment goes on
         return cls(tendons, joints, m.jnt_qposadr[joints].copy(), m.jnt_dofadr[joints].copy(), breaks, **seg)
 
     def segment(self, q: np.ndarray) -> np.ndarray:
@@ -152,27 +156,51 @@ def _check_representable(m: mujoco.MjModel, tendons: np.ndarray) -> None:
                             + (f" (+{len(problems) - 5} more)" if len(problems) > 5 else ""))
 
 
-def _joint_table(k, lo, hi, coef):
-    """Breakpoints (in q) and per-segment columns of one joint's springs (arrays, one entry a
-    tendon: stiffness, dead-band ends in tendon length, coefficient)."""
-    lo_q, hi_q = lo / coef, hi / coef  # in q; a negative coefficient swaps the sides
-    left_q, right_q = np.minimum(lo_q, hi_q), np.maximum(lo_q, hi_q)
-    ends = np.concatenate([left_q, right_q])
-    bk = np.unique(ends[np.abs(ends) < FAR])
-    # a point inside every segment: between breakpoints, and one unit beyond the outer ones
-    probe = np.concatenate([[bk[0] - 1.0] if len(bk) else [0.0], 0.5 * (bk[:-1] + bk[1:]),
-                            [bk[-1] + 1.0] if len(bk) else []])
-    L = coef[None] * probe[:, None]  # tendon lengths at the probes (nseg, ntendon)
-    below, above = L < lo[None], L > hi[None]
-    bound = np.where(below, lo[None], np.where(above, hi[None], 0.0))
-    active = below | above
-    ka = np.where(active, k[None], 0.0)
-    # force on the dof: coef * k * (bound - coef*q)
-    slope = -(ka * coef[None] ** 2).sum(1)
-    offset = (ka * coef[None] * bound).sum(1)
-    metric = (np.where(active, np.maximum(k[None], 0.0), 0.0) * coef[None] ** 2).sum(1)
-    energy0 = (0.5 * ka * bound ** 2).sum(1)
-    return bk, {"slope": slope, "offset": offset, "metric": metric, "energy0": energy0}
+def _structure(lo, hi, coef, members):
+    """Breakpoints and stretched springs of every joint, from the law tendons' dead bands
+    (``lo``, ``hi``: tendon lengths) and coefficients; ``members``: each joint's tendons
+    (indices into those arrays). Returns breaks (njoint, nbreak; +inf padded), active and
+    bound (njoint, nseg, ntend: whether each of the joint's springs is stretched in a segment,
+    and at which dead-band end), index (njoint, ntend: -1 padded) and coefficients."""
+    nj, nt = len(members), max(len(i) for i in members)
+    per_joint = []
+    for i in members:
+        c, lo_i, hi_i = coef[i], lo[i], hi[i]
+        lo_q, hi_q = lo_i / c, hi_i / c  # in q; a negative coefficient swaps the sides
+        ends = np.concatenate([np.minimum(lo_q, hi_q), np.maximum(lo_q, hi_q)])
+        bk = np.unique(ends[np.abs(ends) < FAR])
+        # a point inside every segment: between breakpoints, and one unit beyond the outer ones
+        probe = np.concatenate([[bk[0] - 1.0] if len(bk) else [0.0], 0.5 * (bk[:-1] + bk[1:]),
+                                [bk[-1] + 1.0] if len(bk) else []])
+        L = c[None] * probe[:, None]  # tendon lengths at the probes (nseg, ntendon)
+        below, above = L < lo_i[None], L > hi_i[None]
+        per_joint.append((bk, below | above, np.where(below, lo_i[None], np.where(above, hi_i[None], 0.0))))
+    nb = max(len(p[0]) for p in per_joint)
+    breaks = np.full((nj, nb), np.inf)
+    active = np.zeros((nj, nb + 1, nt), bool)
+    bound = np.zeros((nj, nb + 1, nt))
+    index = np.full((nj, nt), -1)
+    coefs = np.zeros((nj, nt))
+    for j, ((bk, act, bnd), i) in enumerate(zip(per_joint, members)):
+        breaks[j, :len(bk)] = bk
+        active[j, :len(act), :len(i)], bound[j, :len(act), :len(i)] = act, bnd
+        active[j, len(act):, :len(i)], bound[j, len(act):, :len(i)] = act[-1], bnd[-1]  # never reached: +inf breaks
+        index[j, :len(i)], coefs[j, :len(i)] = i, coef[i]
+    return breaks, active, bound, index, coefs
+
+
+def _columns(k, active, bound, index, coefs):
+    """Per-segment force, metric and energy coefficients for stiffnesses ``k`` (nw, ntendon
+    of the laws), each (nw, njoint, nseg): sums over the stretched springs, linear in their
+    stiffness, so one batched matrix product per coefficient."""
+    kj = np.where(index >= 0, k[:, np.maximum(index, 0)], 0.0).transpose(1, 0, 2)  # (nj, nw, nt)
+    a = active.transpose(0, 2, 1).astype(float)  # (nj, nt, nseg)
+    c = coefs[:, :, None]
+    b = bound.transpose(0, 2, 1)
+    # force on the dof from each stretched spring: coef * k * (bound - coef*q)
+    out = {"slope": -kj @ (a * c ** 2), "offset": kj @ (a * c * b),
+           "metric": np.maximum(kj, 0.0) @ (a * c ** 2), "energy0": kj @ (0.5 * a * b ** 2)}
+    return {name: v.transpose(1, 0, 2) for name, v in out.items()}
 
 
 def reduced_model(scene_model: mujoco.MjModel, spec: mujoco.MjSpec, tendons: np.ndarray) -> tuple[mujoco.MjModel, np.ndarray]:

@@ -21,7 +21,7 @@ What runs per chunk (``WarpEngine.run``):
   one-step lag as the task environment's dm_control "legacy" step (see the batch engine); the
   belt and knee springs' motors set by a kernel from the tendon lengths (``_warp_kernels``);
 * one step (kernel + ``mjw.step``) and a forward pass captured as CUDA graphs and replayed;
-* every ``sample_every`` steps a forward pass (a Warp step leaves the positions its forward pass
+* every ``sample_every`` steps (1 kHz by default, whatever the timestep) a forward pass (a Warp step leaves the positions its forward pass
   computed, one step old), the fields the task's channels read copied to the host, the task's
   vectorised ``channel_values_batch`` (else ``channel_values`` per world) and the
   ``check_state`` screening (NaN, body speeds): peaks and times of peak are those of the samples
@@ -42,7 +42,7 @@ from .engines import (BatchEngine, Engine, Outcome, _DataView, _ModelView, _Samp
                       fill_outcomes, gravity_tables, screen_states)
 from .variants import variant_scene
 
-SAMPLE_EVERY = 10  # physics steps between channel samples (10 at the tasks' 0.1 ms: 1 kHz)
+SAMPLE_RATE_HZ = 1000.0  # channel samples a second (10 steps at the tasks' 0.1 ms, 2 at 0.5 ms)
 
 
 def _warp_modules():
@@ -58,14 +58,14 @@ class WarpEngine(Engine):
 
     name = "warp"
 
-    def __init__(self, *, allow_cpu: bool = False, sample_every: int = SAMPLE_EVERY, nconmax: int = 64,
+    def __init__(self, *, allow_cpu: bool = False, sample_every: int | None = None, nconmax: int = 64,
                  njmax: int | None = None, max_angular_speed: float = 1000.0, max_speed: float = 100.0,
                  vectorised: bool = True, law_tables: bool = True, solver: str = "CG",
                  tolerance: float | None = None, iterations: int | None = None):
-        if sample_every < 1:
+        if sample_every is not None and sample_every < 1:
             raise ValueError(f"sample_every must be >= 1, got {sample_every}")
         self.allow_cpu = allow_cpu
-        self.sample_every = int(sample_every)
+        self.sample_every = sample_every  # None: every 1 / SAMPLE_RATE_HZ of simulated time
         self.nconmax, self.njmax = nconmax, njmax
         self.max_w, self.max_v = max_angular_speed, max_speed
         self.vectorised = vectorised  # the task's channel_values_batch when it has one
@@ -196,7 +196,9 @@ class WarpEngine(Engine):
         out = [Outcome(v.id) for v in variants]
         alive = np.ones(n, bool)
         batch_channels = hasattr(scenes[0], "channel_values_batch") and self.vectorised
-        samples = _Samples(n, nstep // self.sample_every + 2, record)
+        every = self.sample_every or max(1, round(1.0 / (SAMPLE_RATE_HZ * dt)))
+        self.last_run["sample_every"] = every
+        samples = _Samples(n, nstep // every + 2, record)
 
         def fail(i, message, t):
             alive[i] = False
@@ -254,10 +256,12 @@ class WarpEngine(Engine):
         # run them) and replayed
         t_setup = time.perf_counter()
         dw = fresh_state()
+        start = _clone_state(dw)  # the settled state, kept on the device (a second put_data: ~2 s at 1 024 worlds)
         advance(0.0)
         mjw.forward(mw, dw)
         wp.synchronize()
-        _copy_into(dw, fresh_state())
+        _copy_into(dw, start)
+        del start
         fetch(0.0)
         for i in range(n):
             scenes[i].reference(models[i], datas[i])
@@ -289,7 +293,7 @@ class WarpEngine(Engine):
             else:
                 run_graph("stale", lambda: advance(dt))
             fresh = False
-            if (k + 1) % self.sample_every == 0 or k + 1 == nstep:
+            if (k + 1) % every == 0 or k + 1 == nstep:
                 # a Warp step leaves the positions its forward pass computed (before integrating):
                 # one more forward pass makes the channels those of the state at (k + 1) dt
                 gravity.assign(lagged[min(k + 1, nstep - 1)])
@@ -399,6 +403,22 @@ def _batchable(mw, name: str) -> bool:
             shape = getattr(f.type, "shape", ())
             return bool(shape) and shape[0] == "*"
     return False
+
+
+def _clone_state(src):
+    """A copy of a MuJoCo Warp Data on its device: every array cloned, nested records too."""
+    import dataclasses
+
+    import warp as wp
+
+    out = copy.copy(src)
+    for f in dataclasses.fields(src):
+        a = getattr(src, f.name, None)
+        if isinstance(a, wp.array):
+            setattr(out, f.name, wp.clone(a))
+        elif dataclasses.is_dataclass(a):
+            setattr(out, f.name, _clone_state(a))
+    return out
 
 
 def _copy_into(dst, src) -> None:
