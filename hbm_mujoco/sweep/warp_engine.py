@@ -173,22 +173,33 @@ class WarpEngine(Engine):
         mw.opt.gravity = gravity
 
         # host copies of what the task's hooks read, as the batch engine's per-world views
-        fields = sorted(BatchEngine().hook_fields(scene))
+        # (xipos: the batch engine's energy correction for its gravity lag; not needed here)
+        fields = sorted(BatchEngine().hook_fields(scene) - {"xipos"})
         bound: dict[str, np.ndarray] = {}
+        staging: dict[str, object] = {}  # a pinned host array a field: one DMA a sample, no allocation
         models = [_ModelView(m, rows, i) for i in range(n)]
         warning = np.zeros((n, len(d.warning), 2), int)
         datas = [_DataView(bound, i, warning) for i in range(n)]
 
         def fetch(t: float) -> None:
             for f in fields:
+                if f != "time":
+                    src = getattr(dw, f)
+                    if f not in staging:
+                        staging[f] = wp.empty(src.shape, dtype=src.dtype, device="cpu", pinned=src.device.is_cuda)
+                    wp.copy(staging[f], src)
+            wp.synchronize()
+            for f in fields:
                 if f == "time":
                     bound[f] = np.full(n, t)
-                elif kept is not None and f.startswith("ten_"):  # the device has the kept tendons only
+                    continue
+                host = staging[f].numpy()
+                if kept is not None and f.startswith("ten_"):  # the device has the kept tendons only
                     full = np.full((n,) + np.shape(getattr(d, f)), np.nan)
-                    full[:, kept] = np.asarray(getattr(dw, f).numpy(), float).reshape((n, len(kept)) + full.shape[2:])
+                    full[:, kept] = host.reshape((n, len(kept)) + full.shape[2:])
                     bound[f] = full
                 else:
-                    bound[f] = np.asarray(getattr(dw, f).numpy(), float).reshape((n,) + np.shape(getattr(d, f)))
+                    bound[f] = np.asarray(host, float).reshape((n,) + np.shape(getattr(d, f)))
             if laws is not None and "energy" in bound:  # the laws' springs, as MuJoCo counts the tendons'
                 bound["energy"] = bound["energy"].copy()
                 bound["energy"][:, 0] += laws.energy(bound["qpos"] if "qpos" in bound else dw.qpos.numpy())
