@@ -60,3 +60,18 @@ def joint_laws(qpos: wp.array2d(dtype=float), joint: wp.array(dtype=int), qpos_a
     qfrc_applied[w, dof_adr[j]] = slope[tw, j, seg] * q + offset[tw, j, seg]
     jnt_stiffness[w, joint[j]] = metric[tw, j, seg]
     qpos_spring[w, qa] = q
+
+
+@wp.kernel
+def gravity_at_step(step: wp.array(dtype=int), table: wp.array2d(dtype=wp.vec3), gravity: wp.array(dtype=wp.vec3)):
+    """Each world's gravity (the buck loading) for the step the counter points at: row
+    ``step[0]`` of the (nstep, nworld) table, the last row past its end."""
+    w = wp.tid()
+    k = wp.min(step[0], table.shape[0] - 1)
+    gravity[w] = table[k, w]
+
+
+@wp.kernel
+def count_step(step: wp.array(dtype=int)):
+    """One more step taken (the device-side counter the gravity table is read at)."""
+    step[0] = step[0] + 1

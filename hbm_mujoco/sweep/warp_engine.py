@@ -171,6 +171,10 @@ class WarpEngine(Engine):
         gravity = wp.array(lagged[0], dtype=wp.vec3, device=mw.opt.gravity.device)
         gravity._is_batched = True
         mw.opt.gravity = gravity
+        # the whole table on the device, read by a kernel at a device-side step counter: no host
+        # copy (and so no host-device synchronisation) per step
+        gravity_table = wp.array(lagged, dtype=wp.vec3, device=gravity.device)
+        step_counter = wp.zeros(1, dtype=int, device=gravity.device)
 
         # host copies of what the task's hooks read, as the batch engine's per-world views
         # (xipos: the batch engine's energy correction for its gravity lag; not needed here)
@@ -181,14 +185,28 @@ class WarpEngine(Engine):
         warning = np.zeros((n, len(d.warning), 2), int)
         datas = [_DataView(bound, i, warning) for i in range(n)]
 
-        def fetch(t: float) -> None:
-            for f in fields:
-                if f != "time":
-                    src = getattr(dw, f)
-                    if f not in staging:
-                        staging[f] = wp.empty(src.shape, dtype=src.dtype, device="cpu", pinned=src.device.is_cuda)
-                    wp.copy(staging[f], src)
-            wp.synchronize()
+        staged = [f for f in fields if f != "time"] + ["solver_niter"]
+        staging_sets: list[dict] = [{}, {}]  # two sets: the host reads one while the device fills the other
+        niter: list[np.ndarray] = []
+
+        def stage(which: int):
+            """Copy the sampled fields into pinned host set ``which`` (asynchronous on a GPU);
+            returns the event that marks the copies done (None on a CPU device)."""
+            staging = staging_sets[which]
+            for f in staged:
+                src = getattr(dw, f)
+                if f not in staging:
+                    staging[f] = wp.empty(src.shape, dtype=src.dtype, device="cpu", pinned=src.device.is_cuda)
+                wp.copy(staging[f], src)
+            return wp.record_event() if wp.get_device(device).is_cuda else None
+
+        def fetch(t: float, which: int = 0, event=None) -> None:
+            if event is None:
+                wp.synchronize()
+            else:
+                wp.synchronize_event(event)
+            staging = staging_sets[which]
+            niter.append(staging["solver_niter"].numpy()[alive].copy())
             for f in fields:
                 if f == "time":
                     bound[f] = np.full(n, t)
@@ -216,8 +234,8 @@ class WarpEngine(Engine):
             out[i].failure, out[i].failure_time = message, t
             out[i].failure_at = failure_location(message)
 
-        def sample(t: float) -> None:
-            fetch(t)
+        def sample(t: float, which: int = 0, event=None) -> None:
+            fetch(t, which, event)
             self._screen(m, bound, alive, t, fail)
             sims = np.nonzero(alive)[0]
             names, values = (channel_rows(scenes, models, datas, sims, m, rows, bound, batch_channels)
@@ -253,7 +271,12 @@ class WarpEngine(Engine):
                        wp.array(end_deflection, dtype=float, device=device),
                        wp.array(end_points, dtype=int, device=device)]
 
+        def set_gravity() -> None:
+            wp.launch(_warp_kernels.gravity_at_step, dim=n, inputs=[step_counter, gravity_table], outputs=[gravity],
+                      device=device)
+
         def advance(lead: float) -> None:
+            set_gravity()
             if law_args is not None:
                 wp.launch(_warp_kernels.joint_laws, dim=(n, len(laws.joints)), inputs=[dw.qpos, *law_args],
                           outputs=[dw.qfrc_applied, mw.jnt_stiffness, mw.qpos_spring], device=device)
@@ -261,6 +284,11 @@ class WarpEngine(Engine):
                 wp.launch(_warp_kernels.restraint_ctrl, dim=(n, len(rs)),
                           inputs=[dw.ten_length, dw.ten_velocity, *r_args, lead], outputs=[dw.ctrl], device=device)
             mjw.step(mw, dw)
+            wp.launch(_warp_kernels.count_step, dim=1, inputs=[step_counter], device=device)
+
+        def forward() -> None:  # the sampling pass: the state's positions and the next step's gravity
+            set_gravity()
+            mjw.forward(mw, dw)
 
         # compile every kernel on a throw-away step, then start from the settled state; on a GPU
         # the steps (and the sampling forward pass) are captured as CUDA graphs (capturing does not
@@ -269,18 +297,21 @@ class WarpEngine(Engine):
         dw = fresh_state()
         start = _clone_state(dw)  # the settled state, kept on the device (a second put_data: ~2 s at 1 024 worlds)
         advance(0.0)
-        mjw.forward(mw, dw)
+        forward()
         wp.synchronize()
         _copy_into(dw, start)
         del start
+        step_counter.zero_()
+        stage(0)
         fetch(0.0)
         for i in range(n):
             scenes[i].reference(models[i], datas[i])
+        niter.clear()
         sample(0.0)
+        niter.clear()
         graphs = {}
         if wp.get_device(device).is_cuda:
-            for name, fn in (("stale", lambda: advance(dt)), ("fresh", lambda: advance(0.0)),
-                             ("forward", lambda: mjw.forward(mw, dw))):
+            for name, fn in (("stale", lambda: advance(dt)), ("fresh", lambda: advance(0.0)), ("forward", forward)):
                 with wp.ScopedCapture() as cap:
                     fn()
                 graphs[name] = cap.graph
@@ -292,13 +323,14 @@ class WarpEngine(Engine):
                 fn()
 
         t_loop = time.perf_counter()
-        sampling, niter = 0.0, []
+        sampling = 0.0
         fresh = True  # the lengths in dw are those of the current state (put_data, a forward pass)
         report_every = max(1, nstep // 200)
+        pending = None  # (time, staging set, event) of a sample the host has not read yet
+        which = 0
         for k in range(nstep):
             if not alive.any():
                 break
-            gravity.assign(lagged[k])
             if fresh:
                 run_graph("fresh", lambda: advance(0.0))
             else:
@@ -307,16 +339,25 @@ class WarpEngine(Engine):
             if (k + 1) % every == 0 or k + 1 == nstep:
                 # a Warp step leaves the positions its forward pass computed (before integrating):
                 # one more forward pass makes the channels those of the state at (k + 1) dt
-                gravity.assign(lagged[min(k + 1, nstep - 1)])
-                run_graph("forward", lambda: mjw.forward(mw, dw))
+                run_graph("forward", forward)
                 fresh = True
-                wp.synchronize()
+                event = stage(which)
+                # the previous sample is read while the device runs this interval: the host's
+                # channel and screening work overlaps the stepping (one interval late for
+                # stopping failed worlds, which step on by themselves anyway)
                 t_sample = time.perf_counter()
-                niter.append(dw.solver_niter.numpy()[alive])
-                sample((k + 1) * dt)
+                if pending is not None:
+                    sample(*pending)
+                pending = ((k + 1) * dt, which, event)
+                which = 1 - which
+                if event is None:  # a CPU device: no overlap
+                    sample(*pending)
+                    pending = None
                 sampling += time.perf_counter() - t_sample
             if progress is not None and (k + 1) % report_every == 0:
                 progress(report_every / nstep * n)
+        if pending is not None:
+            sample(*pending)
         wp.synchronize()
         t_end = time.perf_counter()
         self.last_run.update(worlds=n, steps=nstep, setup_s=t_setup - t_start, compile_s=t_loop - t_setup,
