@@ -200,11 +200,15 @@ class WarpEngine(Engine):
                 wp.copy(staging[f], src)
             return wp.record_event() if wp.get_device(device).is_cuda else None
 
+        waited = [0.0]  # host seconds spent waiting for the device in fetch (stepping time, not sampling)
+
         def fetch(t: float, which: int = 0, event=None) -> None:
+            t_wait = time.perf_counter()
             if event is None:
                 wp.synchronize()
             else:
                 wp.synchronize_event(event)
+            waited[0] += time.perf_counter() - t_wait
             staging = staging_sets[which]
             niter.append(staging["solver_niter"].numpy()[alive].copy())
             for f in fields:
@@ -324,6 +328,7 @@ class WarpEngine(Engine):
 
         t_loop = time.perf_counter()
         sampling = 0.0
+        waited[0] = 0.0
         fresh = True  # the lengths in dw are those of the current state (put_data, a forward pass)
         report_every = max(1, nstep // 200)
         pending = None  # (time, staging set, event) of a sample the host has not read yet
@@ -361,7 +366,7 @@ class WarpEngine(Engine):
         wp.synchronize()
         t_end = time.perf_counter()
         self.last_run.update(worlds=n, steps=nstep, setup_s=t_setup - t_start, compile_s=t_loop - t_setup,
-                             stepping_s=t_end - t_loop - sampling, sampling_s=sampling,
+                             stepping_s=t_end - t_loop - sampling + waited[0], sampling_s=sampling - waited[0],
                              device_model_s=t_model - t_start)
         if niter:  # the solver iterations of the sampled steps, over the live worlds
             it = np.concatenate([np.ravel(a) for a in niter]).astype(float)
