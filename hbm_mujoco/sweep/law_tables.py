@@ -108,6 +108,12 @@ class LawTables:
                 seg[name][worlds, :, values.shape[2]:] = values[:, :, -1:]  # padding: the last segment goes on
         return cls(tendons, joints, m.jnt_qposadr[joints].copy(), m.jnt_dofadr[joints].copy(), breaks, **seg)
 
+    def rows(self, worlds: np.ndarray) -> "LawTables":
+        """The tables of some worlds (per-world tables only)."""
+        pick = (lambda a: a[worlds]) if self.breaks.shape[0] > 1 else (lambda a: a)
+        return LawTables(self.tendons, self.joints, self.qpos_adr, self.dof_adr, pick(self.breaks), pick(self.slope),
+                         pick(self.offset), pick(self.metric), pick(self.energy0))
+
     def segment(self, q: np.ndarray) -> np.ndarray:
         """Segment index of each joint coordinate, ``q`` (nw or 1, njoint)."""
         return (self.breaks <= np.asarray(q)[..., None]).sum(-1)
@@ -126,6 +132,13 @@ class LawTables:
         force = slope * q + offset
         energy = -0.5 * slope * q * q - offset * q + pick(self.energy0)
         return force, pick(self.metric), energy
+
+    @staticmethod
+    def spring_energy(q: np.ndarray, stiffness: np.ndarray, rest: np.ndarray) -> np.ndarray:
+        """Energy (J) of the joint springs an engine gives the law joints (metric stiffness,
+        resting at the coordinate of the step before), per world: MuJoCo counts it in
+        ``energy[0]``, the tendons it replaces did not."""
+        return 0.5 * (np.asarray(stiffness) * (np.asarray(q) - np.asarray(rest)) ** 2).sum(-1)
 
     def energy(self, qpos: np.ndarray) -> np.ndarray:
         """Potential energy (J) of all laws per world, from full ``qpos`` (n, nq)."""
@@ -281,3 +294,36 @@ def _array_fields(m: mujoco.MjModel) -> list[str]:
         if isinstance(v, np.ndarray) and v.dtype.kind in "fiub" and name not in ("names", "paths", "text_data"):
             out.append(name)
     return out
+
+
+def tables_for(scene, m: mujoco.MjModel, rows: dict | None = None):
+    """What an engine needs to run ``scene`` (its model ``m``, per-variant fields ``rows``:
+    field -> (nvariant, ...)) with the joint laws as tables: ``(tables, model without the law
+    tendons, kept tendon ids, None)``, or ``(None, m, None, why)`` where they stay tendons (no
+    such tendons, no spec to rebuild from, or laws the tables cannot represent exactly)."""
+    rows = rows or {}
+    if not len(law_tendons(m)):
+        return None, m, None, "the model has no joint-law tendons"
+    spec = getattr(scene, "spec", None)
+    if spec is None:
+        return None, m, None, "the scene keeps no MjSpec to rebuild the model from"
+    try:
+        laws = LawTables.from_model(m, rows.get("tendon_stiffness"), rows.get("tendon_lengthspring"))
+        reduced, kept = reduced_model(m, spec, laws.tendons)
+    except LawTableError as exc:
+        return None, m, None, str(exc)
+    return laws, reduced, kept, None
+
+
+def kept_tendons(name: str, arr: np.ndarray, kept: np.ndarray | None, ntendon: int) -> np.ndarray:
+    """A per-variant model field (nvariant, ...) for the model without the law tendons: tendon
+    fields keep the ``kept`` tendons' columns (``kept`` None: unchanged)."""
+    if kept is not None and name.startswith("tendon_") and arr.ndim >= 2 and arr.shape[1] == ntendon:
+        return arr[:, kept]
+    return arr
+
+
+def consumed_by_tables(edit, tables: LawTables | None) -> bool:
+    """Whether a model edit only changes law-tendon stiffness, which the tables carry."""
+    return (tables is not None and edit.field in ("tendon_stiffness", "tendon_stiffnesspoly")
+            and edit.rows is not None and bool(np.isin(np.atleast_1d(edit.rows), tables.tendons).all()))

@@ -40,6 +40,7 @@ import numpy as np
 
 from .engines import (BatchEngine, Engine, Outcome, _DataView, _ModelView, _Samples, channel_rows, failure_location,
                       fill_outcomes, gravity_tables, screen_states)
+from .law_tables import kept_tendons, tables_for
 from .variants import variant_scene
 
 SAMPLE_RATE_HZ = 1000.0  # channel samples a second (10 steps at the tasks' 0.1 ms, 2 at 0.5 ms)
@@ -133,7 +134,7 @@ class WarpEngine(Engine):
         if self.iterations is not None:
             m.opt.iterations = int(self.iterations)
         # the joint-law tendons as tables (exact, law_tables): the device model has none of them
-        laws, m_dev, kept, why_not = self._law_tables(scene, m, rows) if self.law_tables else (None, m, None, "off")
+        laws, m_dev, kept, why_not = tables_for(scene, m, rows) if self.law_tables else (None, m, None, "off")
         self.last_run = {"joint_laws": "tables" if laws is not None else f"tendons ({why_not})",
                          "solver": self.solver, "tolerance": float(m.opt.tolerance), "iterations": int(m.opt.iterations)}
         d_dev = d
@@ -143,11 +144,11 @@ class WarpEngine(Engine):
             mujoco.mj_forward(m_dev, d_dev)
         mw = mjw.put_model(m_dev)
         for name, arr in rows.items():
-            self._upload_field(wp, mw, name, _on_device_tendons(name, arr, kept, m.ntendon))
+            self._upload_field(wp, mw, name, kept_tendons(name, arr, kept, m.ntendon))
         for name, arr in self._setconst_outputs(scene, variants, edits, m,
                                                 None if laws is None else laws.tendons).items():
             if _batchable(mw, name):
-                self._upload_field(wp, mw, name, _on_device_tendons(name, arr, kept, m.ntendon))
+                self._upload_field(wp, mw, name, kept_tendons(name, arr, kept, m.ntendon))
         law_args = None
         if laws is not None:
             q0 = np.repeat(d.qpos[None], n, axis=0)
@@ -186,6 +187,8 @@ class WarpEngine(Engine):
         datas = [_DataView(bound, i, warning) for i in range(n)]
 
         staged = [f for f in fields if f != "time"] + ["solver_niter"]
+        if laws is not None and "energy" in fields:  # the law joints' springs, for the energy (fetch)
+            staged += ["jnt_stiffness", "qpos_spring"]
         staging_sets: list[dict] = [{}, {}]  # two sets: the host reads one while the device fills the other
         niter: list[np.ndarray] = []
 
@@ -194,7 +197,7 @@ class WarpEngine(Engine):
             returns the event that marks the copies done (None on a CPU device)."""
             staging = staging_sets[which]
             for f in staged:
-                src = getattr(dw, f)
+                src = getattr(mw if f in ("jnt_stiffness", "qpos_spring") else dw, f)
                 if f not in staging:
                     staging[f] = wp.empty(src.shape, dtype=src.dtype, device="cpu", pinned=src.device.is_cuda)
                 wp.copy(staging[f], src)
@@ -222,9 +225,13 @@ class WarpEngine(Engine):
                     bound[f] = full
                 else:
                     bound[f] = np.asarray(host, float).reshape((n,) + np.shape(getattr(d, f)))
-            if laws is not None and "energy" in bound:  # the laws' springs, as MuJoCo counts the tendons'
-                bound["energy"] = bound["energy"].copy()
-                bound["energy"][:, 0] += laws.energy(bound["qpos"] if "qpos" in bound else dw.qpos.numpy())
+            if laws is not None and "energy" in bound:
+                # the laws' spring energy, as MuJoCo counts the tendons', in place of the law joints'
+                # springs (resting at the coordinate of the step before: 0.5 K dq^2, not the laws')
+                q = bound["qpos"][:, laws.qpos_adr]
+                bound["energy"][:, 0] += laws.evaluate(q)[2].sum(-1) - laws.spring_energy(
+                    q, staging["jnt_stiffness"].numpy()[:, laws.joints],
+                    staging["qpos_spring"].numpy()[:, laws.qpos_adr])
 
         out = [Outcome(v.id) for v in variants]
         alive = np.ones(n, bool)
@@ -375,25 +382,6 @@ class WarpEngine(Engine):
         return fill_outcomes(out, samples, (t_end - t_start) / max(n, 1))
 
     @staticmethod
-    def _law_tables(scene, m, rows):
-        """(tables, device model, kept tendon ids, None), or (None, m, None, why) where the
-        joint-law tendons stay tendons (no such tendons, no spec to rebuild from, or laws the
-        tables cannot represent exactly)."""
-        from .law_tables import LawTableError, LawTables, law_tendons, reduced_model
-
-        if not len(law_tendons(m)):
-            return None, m, None, "the model has no joint-law tendons"
-        spec = getattr(scene, "spec", None)
-        if spec is None:
-            return None, m, None, "the scene keeps no MjSpec to rebuild the model from"
-        try:
-            laws = LawTables.from_model(m, rows.get("tendon_stiffness"), rows.get("tendon_lengthspring"))
-            m_dev, kept = reduced_model(m, spec, laws.tendons)
-        except LawTableError as exc:
-            return None, m, None, str(exc)
-        return laws, m_dev, kept, None
-
-    @staticmethod
     def _upload_field(wp, mw, name: str, arr: np.ndarray) -> None:
         """Replace model field ``name`` by the batched per-world values ``arr`` (nworld, ...)."""
         if name.startswith("opt."):
@@ -441,14 +429,6 @@ class WarpEngine(Engine):
             for j, message in screen_states(m, bound["qpos"][sims], bound["qvel"][sims], bound["cvel"][sims], t,
                                             self.max_w, self.max_v):
                 fail(int(sims[j]), message, t)
-
-
-def _on_device_tendons(name: str, arr: np.ndarray, kept: np.ndarray | None, ntendon: int) -> np.ndarray:
-    """A per-world model field (nworld, ...) for the device model: tendon fields keep only the
-    tendons the device model has (``kept``, when the joint laws run as tables)."""
-    if kept is not None and name.startswith("tendon_") and arr.ndim >= 2 and arr.shape[1] == ntendon:
-        return arr[:, kept]
-    return arr
 
 
 def _batchable(mw, name: str) -> bool:
