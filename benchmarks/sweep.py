@@ -119,7 +119,7 @@ def main() -> int:
     ap.add_argument("--repeat", type=int, default=1,
                     help="run the sweep N times in one process (the first compiles the GPU kernels)")
     ap.add_argument("--law-tendons", action="store_true",
-                    help="batch and warp engines: keep the joint laws as tendons (default: per-joint tables, law_tables)")
+                    help="warp engine: keep the joint laws as tendons (default: per-joint tables, law_tables)")
     ap.add_argument("--warp-solver", choices=("CG", "Newton"), default="CG", help="warp engine's solver (default CG)")
     ap.add_argument("--warp-tolerance", type=float, default=None, help="warp engine's solver tolerance")
     ap.add_argument("--warp-iterations", type=int, default=None, help="warp engine's solver iteration cap")
@@ -127,14 +127,6 @@ def main() -> int:
     from hbm_mujoco.sweep import engines
     from hbm_mujoco.sweep.warp_engine import WarpEngine
 
-    if args.law_tendons:  # the batch engine too (its vectorised path runs the tables by default)
-        batch_init = engines.BatchEngine.__init__
-
-        def tendon_batch(self, *a, **kw):
-            kw.setdefault("law_tables", False)
-            batch_init(self, *a, **kw)
-
-        engines.BatchEngine.__init__ = tendon_batch
     engines._warp = lambda allow_cpu=False: WarpEngine(
         allow_cpu=allow_cpu, law_tables=not args.law_tendons, solver=args.warp_solver,
         tolerance=args.warp_tolerance, iterations=args.warp_iterations)

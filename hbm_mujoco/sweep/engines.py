@@ -22,7 +22,6 @@ its name in every row.
 from __future__ import annotations
 
 import copy
-import dataclasses
 import math
 import re
 import time
@@ -263,12 +262,8 @@ class BatchEngine(Engine):
     name = "batch"
 
     def __init__(self, nthread: int = 0, max_angular_speed: float = 1000.0, max_speed: float = 100.0,
-                 legacy_gravity: bool = True, vectorised: bool = True, law_tables: bool = True):
+                 legacy_gravity: bool = True, vectorised: bool = True):
         self.nthread = nthread
-        # the vectorised path runs the joint laws as per-joint tables (law_tables: exact, and the C
-        # step is ~25 % cheaper without the 964 law tendons); False keeps the tendons
-        self.law_tables = law_tables
-        self.last_run: dict = {}
         self.vectorised = vectorised  # the task's gravity_table and channel_values_batch where it has them
         self.legacy_gravity = legacy_gravity
         self.max_w, self.max_v = max_angular_speed, max_speed
@@ -292,37 +287,15 @@ class BatchEngine(Engine):
     def run(self, scene, variants, edits, loading, nstep, progress=None, record=()):
         from mujoco import batch as mjbatch
 
-        from .law_tables import consumed_by_tables, tables_for
-
         t_start = time.perf_counter()
         m = scene.model
         n = len(variants)
-        vector = self.vectorised and hasattr(scene, "gravity_table") and hasattr(scene, "channel_values_batch")
-        laws, m_run, kept, why_not = None, m, None, "off" if self.law_tables else "law_tables=False"
-        if vector and self.law_tables:
-            law_rows = {}  # the per-variant law stiffness (and dead bands) the tables are built from
-            for p_name, p_edits in edits.items():
-                for e in p_edits:
-                    if e.field in ("tendon_stiffness", "tendon_lengthspring"):
-                        arr = law_rows.setdefault(e.field, np.repeat(np.asarray(getattr(m, e.field))[None], n, axis=0))
-                        for i, v in enumerate(variants):
-                            e.apply(arr[i], v.values[p_name])
-            laws, m_run, kept, why_not = tables_for(scene, m, law_rows)
-        elif self.law_tables:
-            why_not = "the per-simulation path (no gravity table or batch channels)"
-        self.last_run = {"joint_laws": "tables" if laws is not None else f"tendons ({why_not})"}
-        b = mjbatch.Batch(m_run, nsim=n, nthread=self.nthread, persistent=True)
+        b = mjbatch.Batch(m, nsim=n, nthread=self.nthread, persistent=True)
         bound = {f: b.bind(f) for f in sorted(self.hook_fields(scene))}
         rows = {"opt.gravity": b.expand("opt.gravity")}
         setconst = False
         for p_name, p_edits in edits.items():
             for e in p_edits:
-                if consumed_by_tables(e, laws):
-                    continue
-                if kept is not None and e.field.startswith("tendon_") and e.rows is not None:
-                    if not np.isin(np.atleast_1d(e.rows), kept).all():
-                        raise ValueError(f"edit of {e.field}: a law tendon changed in a way the tables do not carry")
-                    e = dataclasses.replace(e, rows=np.searchsorted(kept, np.atleast_1d(e.rows)))
                 if e.field not in rows:
                     rows[e.field] = b.expand(e.field)
                 for i, v in enumerate(variants):
@@ -330,16 +303,10 @@ class BatchEngine(Engine):
                 setconst |= e.needs_setconst
         if setconst:
             b.set_const()
-        if laws is not None:  # the tables' outputs, written before every step
-            law_force, law_stiffness, law_spring = b.bind("qfrc_applied"), b.expand("jnt_stiffness"), \
-                b.expand("qpos_spring")
-        # what the task's hooks read: the scene model's tendon ids and fields
-        hook_rows = {name: _full_tendons(arr, kept, m) if kept is not None and name.startswith("tendon_") else arr
-                     for name, arr in rows.items()}
         scenes, models, datas = [], [], []
         for i, v in enumerate(variants):
             scenes.append(variant_scene(scene, v.values, loading))
-            models.append(_ModelView(m, hook_rows, i))
+            models.append(_ModelView(m, rows, i))
             datas.append(_DataView(bound, i, b.warning))
         bound["qpos"][:] = scene.settled_qpos
         bound["qvel"][:] = scene.settled_qvel
@@ -364,6 +331,7 @@ class BatchEngine(Engine):
 
         # the vectorised path (a translating buck: its loading is a gravity table, its channels have a
         # batch form): no Python loop over the simulations per step, the same numbers
+        vector = self.vectorised and hasattr(scene, "gravity_table") and hasattr(scene, "channel_values_batch")
         dt = float(m.opt.timestep)
         if vector:
             from hbm_mujoco.tasks.belts import restraint_controls, restraint_index
@@ -373,45 +341,14 @@ class BatchEngine(Engine):
             if restraints:
                 r_ten, r_act, r_one_sided, r_ends = restraint_index(tuple(restraints))
                 r_rest = m.tendon_lengthspring[r_ten, 1]
-                r_ten_run = r_ten if kept is None else np.searchsorted(kept, r_ten)  # ids in the batch's model
                 gains = rows.get("actuator_gainprm", m.actuator_gainprm[None])  # (n or 1, nu, 10)
                 r_gain = np.broadcast_to(gains[:, r_act, 0], (n, len(restraints)))  # fixed during the run
 
-        def hook_bound() -> dict:
-            """The bound fields as the task's channels read them: tendon fields by the scene
-            model's tendon ids (the batch's model may lack the law tendons)."""
-            if kept is None:
-                return bound
-            view = dict(bound)
-            for f in bound:
-                if f.startswith("ten_"):
-                    view[f] = _full_tendons(bound[f], kept, m)
-            return view
-
         def sample(t):
             sims = np.nonzero(alive)[0]
-            names, values = channel_rows(scenes, models, datas, sims, m, hook_rows, hook_bound(), vector) \
-                if len(sims) else (None, None)
+            names, values = channel_rows(scenes, models, datas, sims, m, rows, bound, vector) if len(sims) else (None, None)
             samples.add(t, sims, names, values)
 
-        def apply_laws(sims):
-            q = bound["qpos"][np.ix_(sims, laws.qpos_adr)]
-            tables = laws if laws.breaks.shape[0] == 1 else laws.rows(sims)
-            force, metric, _ = tables.evaluate(q)
-            law_force[np.ix_(sims, laws.dof_adr)] = force
-            law_stiffness[np.ix_(sims, laws.joints)] = metric
-            law_spring[np.ix_(sims, laws.qpos_adr)] = q
-
-        def law_energy(sims):
-            """The laws' spring energy, as C counts the tendons', in place of the joint springs'
-            (their rest point is the coordinate before the step: 0.5 K dq^2, not the laws')."""
-            if laws is not None and "energy" in bound:
-                tables = laws if laws.breaks.shape[0] == 1 else laws.rows(sims)
-                q = bound["qpos"][np.ix_(sims, laws.qpos_adr)]
-                bound["energy"][sims, 0] += tables.evaluate(q)[2].sum(-1) - laws.spring_energy(
-                    q, law_stiffness[np.ix_(sims, laws.joints)], law_spring[np.ix_(sims, laws.qpos_adr)])
-
-        law_energy(np.arange(n))
         for i in range(n):
             scenes[i].reference(models[i], datas[i])
         sample(0.0)
@@ -424,10 +361,8 @@ class BatchEngine(Engine):
             if vector:  # what each scene's before_step would set, for all simulations at once
                 gravity[sims] = table[k, sims]
                 if len(restraints):
-                    bound["ctrl"][np.ix_(sims, r_act)] = restraint_controls(
-                        bound["ten_length"][np.ix_(sims, r_ten_run)], r_rest, r_one_sided, r_gain[sims], r_ends)
-                if laws is not None:
-                    apply_laws(sims)
+                    bound["ctrl"][np.ix_(sims, r_act)] = restraint_controls(bound["ten_length"][np.ix_(sims, r_ten)],
+                                                                            r_rest, r_one_sided, r_gain[sims], r_ends)
             else:
                 for i in sims:
                     scenes[i].before_step(models[i], datas[i])
@@ -443,7 +378,7 @@ class BatchEngine(Engine):
                 for i in exc.ids:
                     fail(int(i), f"t = {(t + dt) * 1e3:.2f} ms: MuJoCo error: {b.error(int(i))}", t + dt)
             t += dt
-            if "energy" in bound:
+            if "energy" in bound:  # the copy follows the simulations' own (it was read once before)
                 bound["energy"][sims] = raw_energy[sims]
             if self.legacy_gravity and "energy" in bound:
                 # and its mj_step1 evaluates the potential energy with the gravity just set:
@@ -451,7 +386,6 @@ class BatchEngine(Engine):
                 mass = rows["body_mass"][sims] if "body_mass" in rows else m.body_mass[None]
                 com = np.einsum("sb,sbk->sk", mass[:, 1:] * np.ones((len(sims), 1)), bound["xipos"][sims][:, 1:])
                 bound["energy"][sims, 0] -= np.einsum("sk,sk->s", staged[sims] - gravity[sims], com)
-            law_energy(sims)
             self._check(b, bound, alive, t, fail)
             sample(t)
             if progress is not None and (k + 1) % report_every == 0:
@@ -472,16 +406,6 @@ class BatchEngine(Engine):
         for j, message in screen_states(b.model, bound["qpos"][sims], bound["qvel"][sims], bound["cvel"][sims], t,
                                         self.max_w, self.max_v, warned, warnings_of):
             fail(int(sims[j]), message, t)
-
-
-def _full_tendons(arr: np.ndarray, kept: np.ndarray, m: mujoco.MjModel) -> np.ndarray:
-    """A per-simulation tendon array of the model without the law tendons, (n, len(kept), ...),
-    spread to the scene model's tendon ids (NaN for the law tendons); other arrays unchanged."""
-    if arr.ndim < 2 or arr.shape[1] != len(kept) or len(kept) == m.ntendon:
-        return arr
-    full = np.full((arr.shape[0], m.ntendon) + arr.shape[2:], np.nan)
-    full[:, kept] = arr
-    return full
 
 
 # -- serial engine: the task environment itself ---------------------------------------------

@@ -108,12 +108,6 @@ class LawTables:
                 seg[name][worlds, :, values.shape[2]:] = values[:, :, -1:]  # padding: the last segment goes on
         return cls(tendons, joints, m.jnt_qposadr[joints].copy(), m.jnt_dofadr[joints].copy(), breaks, **seg)
 
-    def rows(self, worlds: np.ndarray) -> "LawTables":
-        """The tables of some worlds (per-world tables only)."""
-        pick = (lambda a: a[worlds]) if self.breaks.shape[0] > 1 else (lambda a: a)
-        return LawTables(self.tendons, self.joints, self.qpos_adr, self.dof_adr, pick(self.breaks), pick(self.slope),
-                         pick(self.offset), pick(self.metric), pick(self.energy0))
-
     def segment(self, q: np.ndarray) -> np.ndarray:
         """Segment index of each joint coordinate, ``q`` (nw or 1, njoint)."""
         return (self.breaks <= np.asarray(q)[..., None]).sum(-1)

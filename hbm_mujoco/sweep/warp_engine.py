@@ -40,7 +40,7 @@ import numpy as np
 
 from .engines import (BatchEngine, Engine, Outcome, _DataView, _ModelView, _Samples, channel_rows, failure_location,
                       fill_outcomes, gravity_tables, screen_states)
-from .law_tables import kept_tendons, tables_for
+from .law_tables import consumed_by_tables, kept_tendons, tables_for
 from .variants import variant_scene
 
 SAMPLE_RATE_HZ = 1000.0  # channel samples a second (10 steps at the tasks' 0.1 ms, 2 at 0.5 ms)
@@ -145,8 +145,7 @@ class WarpEngine(Engine):
         mw = mjw.put_model(m_dev)
         for name, arr in rows.items():
             self._upload_field(wp, mw, name, kept_tendons(name, arr, kept, m.ntendon))
-        for name, arr in self._setconst_outputs(scene, variants, edits, m,
-                                                None if laws is None else laws.tendons).items():
+        for name, arr in self._setconst_outputs(scene, variants, edits, m, laws).items():
             if _batchable(mw, name):
                 self._upload_field(wp, mw, name, kept_tendons(name, arr, kept, m.ntendon))
         law_args = None
@@ -181,7 +180,6 @@ class WarpEngine(Engine):
         # (xipos: the batch engine's energy correction for its gravity lag; not needed here)
         fields = sorted(BatchEngine().hook_fields(scene) - {"xipos"})
         bound: dict[str, np.ndarray] = {}
-        staging: dict[str, object] = {}  # a pinned host array a field: one DMA a sample, no allocation
         models = [_ModelView(m, rows, i) for i in range(n)]
         warning = np.zeros((n, len(d.warning), 2), int)
         datas = [_DataView(bound, i, warning) for i in range(n)]
@@ -397,17 +395,13 @@ class WarpEngine(Engine):
         setattr(mw, name, new)
 
     @staticmethod
-    def _setconst_outputs(scene, variants, edits, m, table_tendons=None) -> dict[str, np.ndarray]:
+    def _setconst_outputs(scene, variants, edits, m, laws=None) -> dict[str, np.ndarray]:
         """Per-variant ``mj_setConst`` results (invweights, subtree masses, ...) that the edits
         change, (nworld, ...) each; empty when no edit feeds mj_setConst. Stiffness edits of
-        the tendons in ``table_tendons`` (run as law tables) go into the tables instead: they
+        the law tendons that ``laws`` (the tables) replace go into the tables instead: they
         feed only the constant metric's preconditioner here, so they need none (a C model per
         variant: 2 s for 64 variants)."""
-        def consumed(e) -> bool:
-            return (table_tendons is not None and e.field in ("tendon_stiffness", "tendon_stiffnesspoly")
-                    and e.rows is not None and np.isin(np.atleast_1d(e.rows), table_tendons).all())
-
-        if not any(e.needs_setconst and not consumed(e) for p_edits in edits.values() for e in p_edits):
+        if not any(e.needs_setconst and not consumed_by_tables(e, laws) for p_edits in edits.values() for e in p_edits):
             return {}
         from .engines import edited_model
 

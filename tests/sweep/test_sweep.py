@@ -195,16 +195,12 @@ high = 2.0
 
 
 def test_batch_agrees_with_single_c_run(scene, cache):
-    """The batch engine (joint laws as per-joint tables, sweep/law_tables.py) against the task
-    environment (the converter's law tendons): every peak to round-off."""
     study = parse(study_text("lhs", ALL_KINDS, n=3))
     vs = sweep.make_variants(study, sweep.sample(study))
-    rows, log = {}, []
+    rows = {}
     for engine in ("batch", "serial"):
-        rows[engine] = [r for part in _run_group(study, study.task_options(), vs, engine, 2, cache, 8, scene=scene,
-                                                 chunk_log=log if engine == "batch" else None)
+        rows[engine] = [r for part in _run_group(study, study.task_options(), vs, engine, 2, cache, 8, scene=scene)
                         for r in part]
-    assert log[0]["joint_laws"] == "tables", log
     heads = []
     for a, b in zip(rows["batch"], rows["serial"]):
         assert a["engine"] == "batch" and b["engine"] == "serial" and a["status"] == b["status"] == "ok"
