@@ -13,21 +13,30 @@ batched Warp arrays, and no JAX in the loop.
 
 What runs per chunk (``WarpEngine.run``):
 
-* the scene's compiled model, with each edited field uploaded as a batched array of shape
-  ``(nworld, ...)`` (Warp kernels read ``field[worldid % len]``), and likewise the ``mj_setConst``
-  outputs that the edits change (masses: invweights, subtree masses);
-* the settled state in every world; the buck loading as a per-world gravity table, the task's
-  own ``gravity_table`` (so only translating-buck scenes: sled, rear seat), with the same
-  one-step lag as the task environment's dm_control "legacy" step (see the batch engine); the
-  belt and knee springs' motors set by a kernel from the tendon lengths (``_warp_kernels``);
-* one step (kernel + ``mjw.step``) and a forward pass captured as CUDA graphs and replayed;
-* every ``sample_every`` steps (1 kHz by default, whatever the timestep) a forward pass (a Warp step leaves the positions its forward pass
-  computed, one step old), the fields the task's channels read copied to the host, the task's
-  vectorised ``channel_values_batch`` (else ``channel_values`` per world) and the
-  ``check_state`` screening (NaN, body speeds): peaks and times of peak are those of the samples
-  (1 kHz by default; the channels are smooth at that rate, and the 10 kHz single run is the
-  reference in the tests). A failed world is reported at the sample time that found it; it
-  keeps stepping on its own, without touching the others.
+* the scene's compiled model without its joint-law tendons (``law_tables``: each joint's laws
+  as one exact piecewise-linear table, applied by a kernel before every step as ``qfrc_applied``
+  plus a joint spring of the law's metric stiffness; the tendons were over half of the GPU
+  step), with each edited field uploaded as a batched array of shape ``(nworld, ...)`` (Warp
+  kernels read ``field[worldid % len]``), per-world tables for joint-stiffness edits, and the
+  ``mj_setConst`` outputs that other edits change (masses: invweights, subtree masses);
+* the settled state in every world; the buck loading as a per-world gravity table on the
+  device, the task's own ``gravity_table`` (so only translating-buck scenes: sled, rear seat),
+  read at a device-side step counter, with the same one-step lag as the task environment's
+  dm_control "legacy" step (see the batch engine); the belt and knee springs' motors set by a
+  kernel from the tendon lengths (``_warp_kernels``);
+* one step (kernels + ``mjw.step``) and a forward pass captured as CUDA graphs and replayed;
+  CG (tolerance at least 1e-5) unless the caller asks for Newton;
+* every 1 ms of simulated time (``sample_every`` steps to change it) a forward pass (a Warp
+  step leaves the positions its forward pass computed, one step old) and the fields the
+  task's channels read copied into pinned host memory; the host reads them while the device
+  runs the next interval: the task's vectorised ``channel_values_batch`` (else
+  ``channel_values`` per world) and the ``check_state`` screening (NaN, body speeds). Peaks and
+  times of peak are those of the samples (the channels are smooth at 1 kHz, and the 10 kHz
+  single run is the reference in the tests). A failed world is reported at the sample time
+  that found it; it keeps stepping on its own, without touching the others.
+
+``last_run`` says how the latest chunk ran (law representation, solver) and where its time
+went (set-up, compile and capture, stepping, host sampling; solver iterations).
 """
 
 from __future__ import annotations
