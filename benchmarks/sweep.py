@@ -180,6 +180,9 @@ def main() -> int:
            "scene_build_s": round(build_s, 2), "sweep_wall_s": round(wall, 2),
            "variants_per_s": round(args.n / wall, 4), "variants_per_min": round(60 * args.n / wall, 1),
            "sweep_walls_s": [round(w, 2) for w in walls],
+           # the engines' own time (from the cached settled state, as the single run below): the
+           # sweep's wall also holds its fixed costs (building the scene once, writing the rows)
+           "engine_s": round(sum(c.get("run_s", 0.0) for c in chunks[-1]), 2),
            "chunks": [[{k: (float(f"{v:.4g}") if isinstance(v, float) else v) for k, v in c.items()} for c in run]
                       for run in chunks]}
     if not args.no_single:
@@ -195,9 +198,11 @@ def main() -> int:
         out["load_average_at_end"] = os.getloadavg()[0]
         batch_head = float(df.loc[df["variant"] == 0, "head_cg_x_m_peak"].iloc[0])
         single_head = float(rows[0]["head_cg_x_m_peak"])
+        engine_rate = args.n / out["engine_s"] if out["engine_s"] > 0 else float("nan")
         out.update({"single_run_wall_s": round(single, 2), "single_runs_per_s": round(1 / single, 4),
                     "single_run_speed_x_cores": round(cores / single, 4),
                     "batch_over_single_x_cores": round((args.n / wall) / (cores / single), 3),
+                    "engine_over_single_x_cores": round(engine_rate / (cores / single), 3),
                     "single_speed_all_cores_busy_over_alone": round(single / (sum(busy) / len(busy)), 3),
                     "batch_over_concurrent_singles": round((args.n / wall) / (cores / (sum(busy) / len(busy))), 3),
                     "head_x_peak_batch_m": batch_head, "head_x_peak_single_m": single_head,
@@ -207,7 +212,8 @@ def main() -> int:
           f"on {out['machine']}")
     if not args.no_single:
         print(f"single C run {out['single_run_wall_s']} s -> x {cores} cores = {out['single_run_speed_x_cores']:.3f} "
-              f"variants/s; batch / that = {out['batch_over_single_x_cores']}; head X batch vs single "
+              f"variants/s; batch / that = {out['batch_over_single_x_cores']} (sweep wall), "
+              f"{out['engine_over_single_x_cores']} (engine time {out['engine_s']} s); head X batch vs single "
               f"{out['head_x_rel_diff']:.2e}")
         print(f"the same single run with all {cores} cores busy (one copy each): {out['single_run_walls_all_cores_busy_s']} s, "
               f"{out['single_speed_all_cores_busy_over_alone']} of its speed alone; batch / {cores} such runs = "

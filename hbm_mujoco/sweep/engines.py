@@ -23,6 +23,7 @@ from __future__ import annotations
 
 import copy
 import math
+import os
 import re
 import time
 from dataclasses import dataclass, field
@@ -390,8 +391,9 @@ class BatchEngine(Engine):
             sample(t)
             if progress is not None and (k + 1) % report_every == 0:
                 progress(report_every / nstep * n)
-        wall = (time.perf_counter() - t_start) / max(n, 1)
-        return fill_outcomes(out, samples, wall)
+        run_s = time.perf_counter() - t_start
+        self.last_run = {"simulations": n, "steps": nstep, "threads": self.nthread or os.cpu_count(), "run_s": run_s}
+        return fill_outcomes(out, samples, run_s / max(n, 1))
 
     def _check(self, b, bound, alive, t, fail):
         """tasks.common.check_state semantics, screened for all simulations at once."""
