@@ -204,14 +204,35 @@ def series_force(elongation, stiffness, end: EndCompliance) -> np.ndarray:
             return np.float64(0.0)
         return np.float64(f[-1] + k * (e - x[-1]) if e > x[-1] else np.interp(e, x, f))
     e, k = np.broadcast_arrays(np.asarray(elongation, float), np.asarray(stiffness, float))
-    f, x_end = np.asarray(end.force), np.asarray(end.deflection)
+    f = np.asarray(end.force, float)
+    x = _breakpoints_of(end, k)  # the total elongation at each force point: increasing (..., npt)
+    npt = len(f)
     with np.errstate(divide="ignore", invalid="ignore"):
-        x = f / k[..., None] + x_end  # the total elongation at each force point: increasing
-        j = np.clip((x <= e[..., None]).sum(-1) - 1, 0, len(f) - 2)
-        x0, x1 = np.take_along_axis(x, j[..., None], -1)[..., 0], np.take_along_axis(x, j[..., None] + 1, -1)[..., 0]
+        j = np.minimum(np.maximum((x <= e[..., None]).sum(-1) - 1, 0), npt - 2)
+        flat = x.reshape(-1, npt)
+        rows = np.arange(len(flat))
+        jf = j.reshape(-1)
+        x0, x1 = flat[rows, jf].reshape(e.shape), flat[rows, jf + 1].reshape(e.shape)
         inside = f[j] + (f[j + 1] - f[j]) * (e - x0) / (x1 - x0)
         beyond = f[-1] + k * (e - x[..., -1])  # the end rigid: the webbing alone
     return np.where(e <= 0.0, 0.0, np.where(e > x[..., -1], beyond, inside))
+
+
+_BREAKPOINT_CACHE: dict = {}  # (end, stiffness bytes, shape) -> total elongations; a sweep's gains are fixed
+
+
+def _breakpoints_of(end: EndCompliance, k: np.ndarray) -> np.ndarray:
+    """``force / k + deflection`` at every force point, for an array of stiffnesses (cached: the
+    batch engines ask every step with the same gains)."""
+    key = (end, k.tobytes(), k.shape)
+    x = _BREAKPOINT_CACHE.get(key)
+    if x is None:
+        if len(_BREAKPOINT_CACHE) > 64:
+            _BREAKPOINT_CACHE.clear()
+        with np.errstate(divide="ignore", invalid="ignore"):
+            x = np.asarray(end.force, float) / k[..., None] + np.asarray(end.deflection, float)
+        _BREAKPOINT_CACHE[key] = x
+    return x
 
 
 def restraint_controls(lengths: np.ndarray, rest: np.ndarray, tension_only: np.ndarray, gain=None,
