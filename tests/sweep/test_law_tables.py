@@ -108,3 +108,22 @@ def test_a_tendon_the_tables_cannot_represent_is_named():
     </tendon></mujoco>"""
     with pytest.raises(LawTableError, match="j_law0: tendon_damping not zero"):
         LawTables.from_model(mujoco.MjModel.from_xml_string(xml))
+
+
+def test_per_world_dead_bands_give_each_world_its_own_table(scene):
+    """A sweep that moves the laws' dead bands (tendon_lengthspring per world) gets one table
+    structure a world, each equal to the tables of a model with that world's dead bands."""
+    m = scene.model
+    base = LawTables.from_model(m)
+    ls = np.repeat(m.tendon_lengthspring[None], 2, axis=0)
+    shift = np.where(np.abs(ls[1, base.tendons]) < 1e5, 0.01, 0.0)  # the finite ends move by 0.01
+    ls[1, base.tendons] += shift
+    two = LawTables.from_model(m, tendon_lengthspring=ls)
+    shifted = copy.copy(m)
+    shifted.tendon_lengthspring[:] = ls[1]
+    alone = LawTables.from_model(shifted)
+    q = np.repeat(m.qpos0[None, base.qpos_adr] + np.linspace(-0.3, 0.3, len(base.joints)), 2, axis=0)
+    f, metric, e = two.evaluate(q)
+    np.testing.assert_allclose(f[0], base.evaluate(q[:1])[0][0], rtol=1e-12, atol=1e-9)
+    np.testing.assert_allclose(f[1], alone.evaluate(q[1:])[0][0], rtol=1e-12, atol=1e-9)
+    assert not np.allclose(f[0], f[1])
