@@ -239,7 +239,8 @@ class TranslatingBuckScene(Scene):
         if self.belt_restraints:
             tendons, actuators, one_sided, ends = restraint_index(tuple(self.belt_restraints))
             gain = rows.get("actuator_gainprm", m.actuator_gainprm[None])[:, actuators, 0]
-            force = -gain * restraint_controls(bound["ten_length"][:, tendons], m.tendon_lengthspring[tendons, 1],
+            rest = rows.get("tendon_lengthspring", m.tendon_lengthspring[None])[:, tendons, 1]
+            force = -gain * restraint_controls(bound["ten_length"][:, tendons], rest,
                                                one_sided, gain, ends)
             for j, name in enumerate(BELT_TENDONS):
                 out[f"{name}_force_n"] = force[:, j]

@@ -5,7 +5,7 @@ import warp as wp
 
 @wp.kernel
 def restraint_ctrl(ten_length: wp.array2d(dtype=float), ten_velocity: wp.array2d(dtype=float),
-                   tendon: wp.array(dtype=int), actuator: wp.array(dtype=int), rest: wp.array(dtype=float),
+                   tendon: wp.array(dtype=int), actuator: wp.array(dtype=int), rest: wp.array2d(dtype=float),
                    tension_only: wp.array(dtype=int), gain: wp.array2d(dtype=float),
                    end_force: wp.array2d(dtype=float), end_deflection: wp.array2d(dtype=float),
                    end_points: wp.array(dtype=int), lead: float, ctrl: wp.array2d(dtype=float)):
@@ -16,7 +16,7 @@ def restraint_ctrl(ten_length: wp.array2d(dtype=float), ten_velocity: wp.array2d
     one step old: lead = dt; after a forward pass: lead = 0)."""
     w, i = wp.tid()
     t = tendon[i]
-    e = ten_length[w, t] + ten_velocity[w, t] * lead - rest[i]
+    e = ten_length[w, t] + ten_velocity[w, t] * lead - rest[w, i]
     if tension_only[i] != 0:
         e = wp.max(e, 0.0)
     c = -e

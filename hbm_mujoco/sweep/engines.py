@@ -341,7 +341,9 @@ class BatchEngine(Engine):
             restraints = list(getattr(scene, "restraints", []))
             if restraints:
                 r_ten, r_act, r_one_sided, r_ends = restraint_index(tuple(restraints))
-                r_rest = m.tendon_lengthspring[r_ten, 1]
+                # rest lengths and gains per simulation (a sweep may edit either), fixed during the run
+                r_rest = np.broadcast_to(rows.get("tendon_lengthspring", m.tendon_lengthspring[None])[:, r_ten, 1],
+                                         (n, len(restraints)))
                 gains = rows.get("actuator_gainprm", m.actuator_gainprm[None])  # (n or 1, nu, 10)
                 r_gain = np.broadcast_to(gains[:, r_act, 0], (n, len(restraints)))  # fixed during the run
 
@@ -363,7 +365,7 @@ class BatchEngine(Engine):
                 gravity[sims] = table[k, sims]
                 if len(restraints):
                     bound["ctrl"][np.ix_(sims, r_act)] = restraint_controls(bound["ten_length"][np.ix_(sims, r_ten)],
-                                                                            r_rest, r_one_sided, r_gain[sims], r_ends)
+                                                                            r_rest[sims], r_one_sided, r_gain[sims], r_ends)
             else:
                 for i in sims:
                     scenes[i].before_step(models[i], datas[i])

@@ -276,7 +276,9 @@ class WarpEngine(Engine):
             dev_tendons = tendons if kept is None else np.searchsorted(kept, tendons)
             r_args = [wp.array(dev_tendons.astype(np.int32), dtype=int, device=device),
                       wp.array(acts.astype(np.int32), dtype=int, device=device),
-                      wp.array(m.tendon_lengthspring[tendons, 1].astype(np.float32), dtype=float, device=device),
+                      wp.array(np.ascontiguousarray(np.broadcast_to(  # rest lengths per world (a sweep may edit them)
+                          rows.get("tendon_lengthspring", m.tendon_lengthspring[None])[:, tendons, 1], (n, len(rs))),
+                          np.float32), dtype=float, device=device),
                       wp.array(one_sided.astype(np.int32), dtype=int, device=device)]
             gains = rows.get("actuator_gainprm", m.actuator_gainprm[None])
             npt = max([len(r.end.force) for r in rs if r.end is not None], default=1)

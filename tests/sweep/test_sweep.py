@@ -191,6 +191,14 @@ match = ["force_knee_spring_*"]
 index = 0
 low = 0.5
 high = 2.0
+[parameters.lap_slack]
+kind = "model"
+field = "tendon_lengthspring"
+match = ["belt_lap"]
+index = 1
+mode = "add"
+low = -0.01
+high = 0.01
 """
 
 
@@ -372,6 +380,14 @@ high = 2.5
 kind = "pulse_delay_ms"
 low = 0.0
 high = 2.0
+[parameters.lap_slack]
+kind = "model"
+field = "tendon_lengthspring"
+match = ["belt_lap"]
+index = 1
+mode = "add"
+low = -0.01
+high = 0.01
 """
 
 
