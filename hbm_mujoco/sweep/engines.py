@@ -128,9 +128,15 @@ def screen_states(model, qpos, qvel, cvel, t: float, max_w: float, max_v: float,
 
     finite = np.isfinite(qpos).all(axis=1) & np.isfinite(qvel).all(axis=1)
     with np.errstate(invalid="ignore"):
-        w = np.linalg.norm(cvel[:, 1:, :3], axis=2).max(axis=1)
-        v = np.linalg.norm(cvel[:, 1:, 3:], axis=2).max(axis=1)
-        bad = ~finite | (w > max_w) | (v > max_v)
+        # the common case first, as check_state: every component below half the smaller limit, so
+        # no body's speed can exceed it (sqrt(3)/2 < 1); only the other rows get their norms
+        slow = np.abs(cvel[:, 1:]).reshape(len(cvel), -1).max(axis=1, initial=0.0) < 0.5 * min(max_w, max_v)
+        bad = ~finite
+        rows = np.nonzero(~slow & finite)[0]
+        if len(rows):
+            w = np.linalg.norm(cvel[rows, 1:, :3], axis=2).max(axis=1)
+            v = np.linalg.norm(cvel[rows, 1:, 3:], axis=2).max(axis=1)
+            bad[rows] = (w > max_w) | (v > max_v) | ~np.isfinite(w) | ~np.isfinite(v)
     if warned is not None:
         bad |= warned
     out = []
