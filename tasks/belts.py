@@ -186,11 +186,24 @@ def tighten(model: mujoco.MjModel, data: mujoco.MjData, tendon_ids, webbing: Web
     return out
 
 
-@functools.lru_cache(maxsize=256)
-def _breakpoints(end: EndCompliance, k: float) -> tuple[np.ndarray, np.ndarray]:
-    """The total elongation (m) at each force point of ``end`` (N) for webbing stiffness k."""
-    f = np.asarray(end.force, float)
-    return f / k + np.asarray(end.deflection, float), f
+_BREAKPOINTS: dict = {}  # (end, stiffness bytes, shape) -> (elongations, forces): the gains are fixed in a run
+
+
+def _breakpoints(end: EndCompliance, k) -> tuple[np.ndarray, np.ndarray]:
+    """The total elongation (m) at each force point of ``end`` (N) for webbing stiffness k (N/m;
+    a float, or an array with one value a simulation: shape k.shape + (points,)), and the
+    forces. Cached: one simulation asks every physics step, the batch engines every step with
+    the same gains."""
+    k = np.asarray(k, float)
+    key = (end, k.tobytes(), k.shape)
+    hit = _BREAKPOINTS.get(key)
+    if hit is None:
+        if len(_BREAKPOINTS) > 256:
+            _BREAKPOINTS.clear()
+        f = np.asarray(end.force, float)
+        with np.errstate(divide="ignore", invalid="ignore"):
+            hit = _BREAKPOINTS[key] = (f / k[..., None] + np.asarray(end.deflection, float), f)
+    return hit
 
 
 def series_force(elongation, stiffness, end: EndCompliance) -> np.ndarray:
@@ -204,8 +217,7 @@ def series_force(elongation, stiffness, end: EndCompliance) -> np.ndarray:
             return np.float64(0.0)
         return np.float64(f[-1] + k * (e - x[-1]) if e > x[-1] else np.interp(e, x, f))
     e, k = np.broadcast_arrays(np.asarray(elongation, float), np.asarray(stiffness, float))
-    f = np.asarray(end.force, float)
-    x = _breakpoints_of(end, k)  # the total elongation at each force point: increasing (..., npt)
+    x, f = _breakpoints(end, k)  # the total elongation at each force point: increasing (..., npt)
     npt = len(f)
     with np.errstate(divide="ignore", invalid="ignore"):
         j = np.minimum(np.maximum((x <= e[..., None]).sum(-1) - 1, 0), npt - 2)
@@ -216,23 +228,6 @@ def series_force(elongation, stiffness, end: EndCompliance) -> np.ndarray:
         inside = f[j] + (f[j + 1] - f[j]) * (e - x0) / (x1 - x0)
         beyond = f[-1] + k * (e - x[..., -1])  # the end rigid: the webbing alone
     return np.where(e <= 0.0, 0.0, np.where(e > x[..., -1], beyond, inside))
-
-
-_BREAKPOINT_CACHE: dict = {}  # (end, stiffness bytes, shape) -> total elongations; a sweep's gains are fixed
-
-
-def _breakpoints_of(end: EndCompliance, k: np.ndarray) -> np.ndarray:
-    """``force / k + deflection`` at every force point, for an array of stiffnesses (cached: the
-    batch engines ask every step with the same gains)."""
-    key = (end, k.tobytes(), k.shape)
-    x = _BREAKPOINT_CACHE.get(key)
-    if x is None:
-        if len(_BREAKPOINT_CACHE) > 64:
-            _BREAKPOINT_CACHE.clear()
-        with np.errstate(divide="ignore", invalid="ignore"):
-            x = np.asarray(end.force, float) / k[..., None] + np.asarray(end.deflection, float)
-        _BREAKPOINT_CACHE[key] = x
-    return x
 
 
 def restraint_controls(lengths: np.ndarray, rest: np.ndarray, tension_only: np.ndarray, gain=None,
@@ -266,6 +261,15 @@ def restraint_index(restraints: tuple) -> tuple[np.ndarray, np.ndarray, np.ndarr
     ends = tuple(r.end for r in restraints)
     return (np.array([r.tendon for r in restraints], int), np.array([r.actuator for r in restraints], int),
             np.array([r.tension_only for r in restraints], bool), ends if any(e is not None for e in ends) else None)
+
+
+def restraint_springs(model, rows: dict, tendons: np.ndarray, actuators: np.ndarray, n: int = 1):
+    """Each restraint's rest length (m) and stiffness (its motor's gain, N/m) per simulation,
+    (n, restraints) each: a sweep's per-variant fields (``rows``: field -> (n, ...)) where it
+    edits them, else the model's."""
+    rest = rows.get("tendon_lengthspring", model.tendon_lengthspring[None])[:, tendons, 1]
+    gain = rows.get("actuator_gainprm", model.actuator_gainprm[None])[:, actuators, 0]
+    return np.broadcast_to(rest, (n, len(tendons))), np.broadcast_to(gain, (n, len(actuators)))
 
 
 def _controls(model, data, restraints):

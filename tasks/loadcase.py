@@ -18,7 +18,8 @@ from dm_control import mujoco as dm_mujoco
 from dm_control.rl import control
 from dm_control.suite import base
 
-from .belts import BELT_TENDONS, restraint_controls, restraint_ctrl, restraint_index, restraints_of, tensions
+from .belts import (BELT_TENDONS, restraint_controls, restraint_ctrl, restraint_index, restraint_springs,
+                    restraints_of, tensions)
 from .common import Channels, check_state, file_hash, model_path, occupant_spec, settle_cache_path
 
 GRAVITY = 9.81
@@ -238,10 +239,8 @@ class TranslatingBuckScene(Scene):
         out["head_rot_y_rad"] = np.arctan2(Rh[:, 0, 2], Rh[:, 0, 0])
         if self.belt_restraints:
             tendons, actuators, one_sided, ends = restraint_index(tuple(self.belt_restraints))
-            gain = rows.get("actuator_gainprm", m.actuator_gainprm[None])[:, actuators, 0]
-            rest = rows.get("tendon_lengthspring", m.tendon_lengthspring[None])[:, tendons, 1]
-            force = -gain * restraint_controls(bound["ten_length"][:, tendons], rest,
-                                               one_sided, gain, ends)
+            rest, gain = restraint_springs(m, rows, tendons, actuators, len(bound["ten_length"]))
+            force = -gain * restraint_controls(bound["ten_length"][:, tendons], rest, one_sided, gain, ends)
             for j, name in enumerate(BELT_TENDONS):
                 out[f"{name}_force_n"] = force[:, j]
         out["kinetic_energy_j"] = bound["energy"][:, 1]

@@ -341,17 +341,14 @@ class BatchEngine(Engine):
         vector = self.vectorised and hasattr(scene, "gravity_table") and hasattr(scene, "channel_values_batch")
         dt = float(m.opt.timestep)
         if vector:
-            from hbm_mujoco.tasks.belts import restraint_controls, restraint_index
+            from hbm_mujoco.tasks.belts import restraint_controls, restraint_index, restraint_springs
 
             table = gravity_tables(scenes, nstep, dt)
             restraints = list(getattr(scene, "restraints", []))
             if restraints:
                 r_ten, r_act, r_one_sided, r_ends = restraint_index(tuple(restraints))
                 # rest lengths and gains per simulation (a sweep may edit either), fixed during the run
-                r_rest = np.broadcast_to(rows.get("tendon_lengthspring", m.tendon_lengthspring[None])[:, r_ten, 1],
-                                         (n, len(restraints)))
-                gains = rows.get("actuator_gainprm", m.actuator_gainprm[None])  # (n or 1, nu, 10)
-                r_gain = np.broadcast_to(gains[:, r_act, 0], (n, len(restraints)))  # fixed during the run
+                r_rest, r_gain = restraint_springs(m, rows, r_ten, r_act, n)
 
         def sample(t):
             sims = np.nonzero(alive)[0]

@@ -36,7 +36,7 @@ from dataclasses import dataclass
 import mujoco
 import numpy as np
 
-LAW_TENDON = re.compile(r".+_law\d+")  # convert.joint_laws names a joint's tendons <joint>_law<i>
+LAW_TENDON = re.compile(r"(.+)_law\d+")  # convert.joint_laws names a joint's tendons <joint>_law<i>
 FAR = 1e5  # dead-band ends beyond this (rad or m) are the converter's "no bound" (1e6)
 
 
@@ -133,10 +133,6 @@ class LawTables:
         resting at the coordinate of the step before), per world: MuJoCo counts it in
         ``energy[0]``, the tendons it replaces did not."""
         return 0.5 * (np.asarray(stiffness) * (np.asarray(q) - np.asarray(rest)) ** 2).sum(-1)
-
-    def energy(self, qpos: np.ndarray) -> np.ndarray:
-        """Potential energy (J) of all laws per world, from full ``qpos`` (n, nq)."""
-        return self.evaluate(np.atleast_2d(qpos)[:, self.qpos_adr])[2].sum(-1)
 
 
 def _check_representable(m: mujoco.MjModel, tendons: np.ndarray) -> None:

@@ -16,12 +16,12 @@ from __future__ import annotations
 
 import copy
 import fnmatch
-import re
 from dataclasses import dataclass, field
 
 import mujoco
 import numpy as np
 
+from .law_tables import LAW_TENDON
 from .study import LOADING_KINDS, REGIONS, Parameter, Study, StudyError
 
 SETCONST_INPUTS = frozenset(mujoco.MjModel._setconst_inputs)
@@ -91,7 +91,7 @@ def resolve_edits(p: Parameter, model: mujoco.MjModel) -> list[Edit]:
         body_pat = REGIONS[p.region] if p.region else None
         rows = []
         for i, t in enumerate(tnames):
-            mt = re.fullmatch(r"(.+)_law\d+", t)
+            mt = LAW_TENDON.fullmatch(t)
             if not mt or mt.group(1) not in jnames:
                 continue
             joint = mt.group(1)

@@ -270,17 +270,15 @@ class WarpEngine(Engine):
         device = gravity.device
         r_args = None
         if rs:
-            from hbm_mujoco.tasks.belts import restraint_index
+            from hbm_mujoco.tasks.belts import restraint_index, restraint_springs
 
             tendons, acts, one_sided, _ = restraint_index(tuple(rs))
+            rest, gain = restraint_springs(m, rows, tendons, acts, n)  # per world: a sweep may edit either
             dev_tendons = tendons if kept is None else np.searchsorted(kept, tendons)
             r_args = [wp.array(dev_tendons.astype(np.int32), dtype=int, device=device),
                       wp.array(acts.astype(np.int32), dtype=int, device=device),
-                      wp.array(np.ascontiguousarray(np.broadcast_to(  # rest lengths per world (a sweep may edit them)
-                          rows.get("tendon_lengthspring", m.tendon_lengthspring[None])[:, tendons, 1], (n, len(rs))),
-                          np.float32), dtype=float, device=device),
+                      wp.array(np.ascontiguousarray(rest, np.float32), dtype=float, device=device),
                       wp.array(one_sided.astype(np.int32), dtype=int, device=device)]
-            gains = rows.get("actuator_gainprm", m.actuator_gainprm[None])
             npt = max([len(r.end.force) for r in rs if r.end is not None], default=1)
             end_force, end_deflection = np.zeros((len(rs), npt), np.float32), np.zeros((len(rs), npt), np.float32)
             end_points = np.zeros(len(rs), np.int32)
@@ -288,8 +286,7 @@ class WarpEngine(Engine):
                 if r.end is not None:
                     end_points[i] = len(r.end.force)
                     end_force[i, :end_points[i]], end_deflection[i, :end_points[i]] = r.end.force, r.end.deflection
-            r_args += [wp.array(np.ascontiguousarray(np.broadcast_to(gains[:, acts, 0], (n, len(rs))), np.float32),
-                                dtype=float, device=device),
+            r_args += [wp.array(np.ascontiguousarray(gain, np.float32), dtype=float, device=device),
                        wp.array(end_force, dtype=float, device=device),
                        wp.array(end_deflection, dtype=float, device=device),
                        wp.array(end_points, dtype=int, device=device)]
@@ -329,9 +326,8 @@ class WarpEngine(Engine):
         fetch(0.0)
         for i in range(n):
             scenes[i].reference(models[i], datas[i])
-        niter.clear()
         sample(0.0)
-        niter.clear()
+        niter.clear()  # the iterations of the throw-away step: not the run's
         graphs = {}
         if wp.get_device(device).is_cuda:
             for name, fn in (("stale", lambda: advance(dt)), ("fresh", lambda: advance(0.0)), ("forward", forward)):

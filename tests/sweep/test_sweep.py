@@ -144,6 +144,18 @@ def test_gpu_engines_say_why_they_cannot_run(scene):
 
 # -- batch vs the single C run ----------------------------------------------------------------
 
+# a belt's rest length per variant (the engines must all apply it: tasks.belts.restraint_springs)
+LAP_SLACK = """
+[parameters.lap_slack]
+kind = "model"
+field = "tendon_lengthspring"
+match = ["belt_lap"]
+index = 1
+mode = "add"
+low = -0.01
+high = 0.01
+"""
+
 ALL_KINDS = """
 [parameters.neck]
 kind = "joint_stiffness"
@@ -191,19 +203,11 @@ match = ["force_knee_spring_*"]
 index = 0
 low = 0.5
 high = 2.0
-[parameters.lap_slack]
-kind = "model"
-field = "tendon_lengthspring"
-match = ["belt_lap"]
-index = 1
-mode = "add"
-low = -0.01
-high = 0.01
 """
 
 
 def test_batch_agrees_with_single_c_run(scene, cache):
-    study = parse(study_text("lhs", ALL_KINDS, n=3))
+    study = parse(study_text("lhs", ALL_KINDS + LAP_SLACK, n=3))
     vs = sweep.make_variants(study, sweep.sample(study))
     rows = {}
     for engine in ("batch", "serial"):
@@ -380,14 +384,6 @@ high = 2.5
 kind = "pulse_delay_ms"
 low = 0.0
 high = 2.0
-[parameters.lap_slack]
-kind = "model"
-field = "tendon_lengthspring"
-match = ["belt_lap"]
-index = 1
-mode = "add"
-low = -0.01
-high = 0.01
 """
 
 
@@ -396,7 +392,7 @@ def test_warp_engine_agrees_with_single_c_run(scene, cache):
     single run (float64, 10 kHz): peak head X within the issue's 1 %."""
     pytest.importorskip("warp", reason="MuJoCo Warp not installed (pip install 'hbm-mujoco[gpu]')")
     pytest.importorskip("mujoco_warp", reason="MuJoCo Warp not installed (pip install 'hbm-mujoco[gpu]')")
-    study = parse(study_text("lhs", WARP_KINDS, n=3))
+    study = parse(study_text("lhs", WARP_KINDS + LAP_SLACK, n=3))
     vs = sweep.make_variants(study, sweep.sample(study))
     rows = {e: [r for part in _run_group(study, study.task_options(), vs, e, 2, cache, 8, scene=scene) for r in part]
             for e in ("warp", "serial")}
