@@ -22,6 +22,8 @@ Variants:
 - ac_welded: the acromioclavicular balls removed (clavicle and scapula one body).
 - webbing_E_half: the committed model with half the webbing modulus (task option ``webbing``).
 - clavicle_ring: the clavicles may carry the belt's rings (a patch of tasks/belts.py for the run).
+- pulse_<ms>ms: the committed model under a 40 km/h half-sine of that duration instead of the
+  default 110 ms (run with ``--belt-ends on`` to compare with the task as it runs now).
 """
 
 from __future__ import annotations
@@ -184,7 +186,16 @@ VARIANTS = {
     "loop_joint_hard": loop_joint_hard,
     "webbing_E_half": lambda out: (MODEL, {"webbing": Webbing(youngs_modulus=WEBBING_E / 2)}),
     "clavicle_ring": clavicle_ring,
+    # the assumed sled pulse (tasks/pulses: a 40 km/h half-sine of 110 ms) with other durations,
+    # same delta-v: how much the unknown measured pulse could move the rating
+    **{f"pulse_{ms}ms": (lambda out, ms=ms: (MODEL, {"pulse": _half_sine_40kmh(ms)})) for ms in (80, 95, 125, 140)},
 }
+
+
+def _half_sine_40kmh(duration_ms: float):
+    from hbm_mujoco.tasks.pulses import KMH, half_sine
+
+    return half_sine(-40 * KMH, duration_ms * 1e-3, axis=0)
 
 
 def main() -> None:
