@@ -22,6 +22,9 @@ Variants:
 - ac_welded: the acromioclavicular balls removed (clavicle and scapula one body).
 - webbing_E_half: the committed model with half the webbing modulus (task option ``webbing``).
 - clavicle_ring: the clavicles may carry the belt's rings (a patch of tasks/belts.py for the run).
+- armature_<A>: every occupant joint with A kg m^2 (kg on slides) of armature: what conditioning the
+  mass matrix for MuJoCo Warp's float32 Newton would cost in biofidelity (1e-5: grand total 0.58, as
+  committed; 1e-4: 0.57, head Z peak -268 -> -287 mm; benchmarks/warp_newton_conditioning.py).
 - pulse_<ms>ms: the committed model under a 40 km/h half-sine of that duration instead of the
   default 110 ms (run with ``--belt-ends on`` to compare with the task as it runs now).
 """
@@ -165,6 +168,14 @@ def clavicle_ring(out: Path):
     return MODEL, {}, mock.patch.object(belts, "belt_bodies", with_clavicles)
 
 
+def armature(value: float, out: Path) -> Path:
+    """Every joint of the occupant with ``value`` kg m^2 (kg on slides) of armature (the
+    occupant default class)."""
+    xml, n = re.subn(r'(<default class="occupant">)', rf'\1\n      <joint armature="{value:g}" />', MODEL.read_text(), count=1)
+    assert n == 1, "no occupant default class"
+    return _write_model(out, xml)
+
+
 def flex(out: Path) -> Path:
     from hbm_mujoco.convert import convert
 
@@ -186,6 +197,8 @@ VARIANTS = {
     "loop_joint_hard": loop_joint_hard,
     "webbing_E_half": lambda out: (MODEL, {"webbing": Webbing(youngs_modulus=WEBBING_E / 2)}),
     "clavicle_ring": clavicle_ring,
+    "armature_1e-5": lambda out: armature(1e-5, out),
+    "armature_1e-4": lambda out: armature(1e-4, out),
     # the assumed sled pulse (tasks/pulses: a 40 km/h half-sine of 110 ms) with other durations,
     # same delta-v: how much the unknown measured pulse could move the rating
     **{f"pulse_{ms}ms": (lambda out, ms=ms: (MODEL, {"pulse": _half_sine_40kmh(ms)})) for ms in (80, 95, 125, 140)},

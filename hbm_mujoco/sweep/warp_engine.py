@@ -134,7 +134,10 @@ class WarpEngine(Engine):
             # CG on the device by default: MuJoCo Warp's float32 Newton step gave NaN in 879 of 1 024
             # identical worlds of the mid-thorax-rooted F50 frontal scene within 300 steps, CG in
             # none, and ran 48 690 world-steps/s (H100; the pelvis-rooted model: Newton 34 060, CG
-            # 24 078; benchmarks/warp_solver_probe.py); Warp's Newton also refuses flex pinned to bones.
+            # 24 078; benchmarks/warp_solver_probe.py). The cause is float32: the mass matrix has
+            # condition 5.6e8 (the light cervical vertebrae), the loaded Newton Hessian 3e10, and
+            # Warp's float32 assembly of it stops being positive definite
+            # (benchmarks/warp_newton_conditioning.py); Warp's Newton also refuses flex pinned to bones.
             # Tolerance 1e-5 (MuJoCo's manual: 1e-5 to 1e-6 for CG under the discrete integrator): the
             # 1 024-variant H100 sweep stepped in 50.3 s against 58.4 s at 1e-6, head X of variant 0
             # within 1.7e-4 of the single C run (float32 cannot reach the C default 1e-8)
