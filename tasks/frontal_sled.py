@@ -46,7 +46,6 @@ class Config:
     belt_angle_deg: float = 27.0  # shoulder belt from the D-ring to the shoulder, side view (paper)
     seat_friction: float = 0.7  # SAFER set-up, seat pan
     back_friction: float = 0.05  # SAFER set-up, seat back
-    belt_friction: float = 0.0  # the belt slides through its rings without friction
     webbing: belts.Webbing = field(default_factory=belts.Webbing)
     belt_slack: float = 0.0  # m added to the snug belt length
     belt_end_compliance: bool = True  # SAFER set-up: retractor at the D-ring, anchor springs at the other ends
