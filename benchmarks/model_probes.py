@@ -10,6 +10,10 @@ and prints one grand total a variant. None of the variants is adopted by the pro
 
 Variants:
 - committed: mjcf/hbm_f50.xml as shipped.
+- reconverted: the embedded deck through the converter as it is now (a converter change, before mjcf/ is regenerated).
+- cartilage_bending: the deck converted with ``bridges="bending"``: the costal cartilage bars bend (across
+  12 E I / L^3, 0.7-3 % of their axial stiffness; hbm_mujoco.convert.bridges): X 0.74, Y 0.46, Z 0.49,
+  grand total 0.56.
 - cv_hinge_<k>: each costovertebral ball becomes a hinge about the rib neck axis (rib head to the
   centre-line point 21 mm along the rib: the costovertebral and costotransverse joints together),
   joint stiffness k N m/rad (0.87: J Biomech 2024, 163:111923, median ROM 13.2 deg at +/-0.1 N m).
@@ -22,6 +26,8 @@ Variants:
 - ac_welded: the acromioclavicular balls removed (clavicle and scapula one body).
 - webbing_E_half: the committed model with half the webbing modulus (task option ``webbing``).
 - clavicle_ring: the clavicles may carry the belt's rings (a patch of tasks/belts.py for the run).
+- cartilage_x<f>: the 20 rib-sternum bridges (costal cartilage) with f x their stiffness: the chest's
+  compliance that rigid ribs lack (0.1: X 0.73, Y 0.53, Z 0.46, grand total 0.58; 0.01: 0.57).
 - armature_<A>: every occupant joint with A kg m^2 (kg on slides) of armature: what conditioning the
   mass matrix for MuJoCo Warp's float32 Newton would cost in biofidelity (1e-5: grand total 0.58, as
   committed; 1e-4: 0.57, head Z peak -268 -> -287 mm; benchmarks/warp_newton_conditioning.py).
@@ -176,6 +182,26 @@ def armature(value: float, out: Path) -> Path:
     return _write_model(out, xml)
 
 
+def cartilage_scaled(factor: float, out: Path) -> Path:
+    """The rib-sternum bridges (costal cartilage, elastic connects: solref = -stiffness, -damping)
+    with ``factor`` x their stiffness and sqrt(factor) x their damping (same damping ratio)."""
+    def scale(m: re.Match) -> str:
+        k, b = float(m.group(2)), float(m.group(3))
+        return f'{m.group(1)}solref="{k * factor:.6g} {b * factor ** 0.5:.6g}"'
+    xml, n = re.subn(r'(<connect name="bridge_\d+_T_Rib\d+_[LR]_T_Sternum"[^>]*?)solref="(-[\d.e+-]+) (-[\d.e+-]+)"',
+                     scale, MODEL.read_text())
+    assert n == 20, f"expected 20 rib-sternum bridges, found {n}"
+    return _write_model(out, xml)
+
+
+def reconverted(out: Path, **options) -> Path:
+    """The embedded deck converted by the converter as it is now (differs from ``committed``
+    only while a converter change is not yet in mjcf/), with converter ``options``."""
+    from hbm_mujoco.convert import convert
+
+    return convert(MAIN_DECK, out / "mjcf", name="hbm_f50", **options).xml
+
+
 def flex(out: Path) -> Path:
     from hbm_mujoco.convert import convert
 
@@ -184,6 +210,8 @@ def flex(out: Path) -> Path:
 
 VARIANTS = {
     "committed": lambda out: MODEL,
+    "reconverted": lambda out: reconverted(out),
+    "cartilage_bending": lambda out: reconverted(out, bridges="bending"),
     "cv_hinge_0.87": lambda out: cv_hinge(0.87, out),
     "cv_hinge_20": lambda out: cv_hinge(20.0, out),
     "cv_hinge_200": lambda out: cv_hinge(200.0, out),
@@ -198,6 +226,8 @@ VARIANTS = {
     "webbing_E_half": lambda out: (MODEL, {"webbing": Webbing(youngs_modulus=WEBBING_E / 2)}),
     "clavicle_ring": clavicle_ring,
     "armature_1e-5": lambda out: armature(1e-5, out),
+    "cartilage_x0.1": lambda out: cartilage_scaled(0.1, out),
+    "cartilage_x0.01": lambda out: cartilage_scaled(0.01, out),
     "armature_1e-4": lambda out: armature(1e-4, out),
     # the assumed sled pulse (tasks/pulses: a 40 km/h half-sine of 110 ms) with other durations,
     # same delta-v: how much the unknown measured pulse could move the rating

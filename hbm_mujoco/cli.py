@@ -32,7 +32,7 @@ def _convert(args: argparse.Namespace) -> int:
     result = convert(args.deck, args.out, name=args.name, units=args.units, mesh_dir=args.mesh_dir,
                      root=args.root, missing_includes="warn" if args.allow_missing_includes else "error",
                      soft_tissue=args.soft_tissue, flex_dof=args.flex_dof, flex_cells=args.flex_cells,
-                     flex_min_mass=args.flex_min_mass, law_tolerance=args.law_tolerance)
+                     flex_min_mass=args.flex_min_mass, law_tolerance=args.law_tolerance, bridges=args.bridges)
     f = result.report.figures
     if result.spec is None:
         print(f"partial deck (no elements): wrote the joint-law library {result.xml} "
@@ -155,6 +155,9 @@ def build_parser() -> argparse.ArgumentParser:
     conv.add_argument("--law-tolerance", type=float, default=0.01, metavar="FRACTION",
                       help="simplify joint-law curves to within this fraction of their peak (default 0.01; "
                            "0 keeps every curve point, one tendon spring each, at a higher step cost)")
+    conv.add_argument("--bridges", choices=("isotropic", "bending"), default="isotropic",
+                      help="stiff parts between bones (costal cartilage): pinned bars as stiff across as along "
+                           "(default), or bars that bend (axial E A / L, across 12 E I / L^3)")
     conv.set_defaults(func=_convert)
 
     run = sub.add_parser("run", help="run a load case: channels, ISO-MME, plots, video, rerun recording, summary")

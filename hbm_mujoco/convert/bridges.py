@@ -16,6 +16,16 @@ stiffness, and a 6-row weld with MuJoCo's default softness has neither the deck'
 nor this anisotropy. The bar is as stiff across as along its axis (the connect is
 isotropic): the cage's lateral compliance at the junctions is under-estimated (recorded in
 the report).
+
+``model="bending"`` (``convert(..., bridges="bending")``) keeps the axial stiffness along the bar
+and gives the connect the bar's bending stiffness across it, 12 E I / L**3 (a round bar of the
+part's volume and length, built in at both ends: 0.7-3 % of the axial stiffness for the embedded
+deck's costal cartilage); a spatial tendon spring between the bar's ends adds the difference
+along it. Not the default: with the rigid ribs' free costovertebral balls and no intercostal
+coupling, the compliant cage moved the frontal CORA from X 0.66, Y 0.60, Z 0.48 (grand total
+0.58) to X 0.74, Y 0.46, Z 0.49 (0.56): T8 goes forward 167 mm instead of 97 (PMHS ~190), but
+the thoracic spine then swings towards the D-ring (benchmarks/model_probes.py --variants
+cartilage_bending).
 """
 
 from __future__ import annotations
@@ -30,16 +40,30 @@ from .report import APPROXIMATED, Report
 from .spec import LoopClosure
 from .units import UnitSystem
 
+BRIDGE_MODELS = ("isotropic", "bending")
 STIFF_TISSUE_E = 10e6  # Pa: costal cartilage is 22 MPa (paper, Table I); skin 1 MPa, intercostals 1.03 MPa
+
+
+def bar_stiffness(youngs_modulus: float, volume: float, length: float) -> tuple[float, float]:
+    """Axial ``E A / L`` and transverse ``12 E I / L**3`` stiffness (N/m) of a uniform round bar of
+    this volume and length built in at both ends (relative sideways translation of the ends, no
+    end rotation): with ``A = V / L`` and ``I = A**2 / (4 pi)``, ``k_across / k_along = 3 r**2 / L**2``."""
+    area = volume / length
+    inertia = area ** 2 / (4.0 * np.pi)
+    return youngs_modulus * area / length, 12.0 * youngs_modulus * inertia / length ** 3
 
 
 def bridge_closures(deck: Deck, units: UnitSystem, xyz: np.ndarray, owner: np.ndarray, deformable,
                     body_names: list[str], tree_pairs: set[frozenset], report: Report,
-                    exclude_parts: frozenset = frozenset()) -> list[LoopClosure]:
+                    exclude_parts: frozenset = frozenset(), model: str = "isotropic") -> list[LoopClosure]:
     """Elastic connects for stiff elastic parts tied to two or more bones (pairs already joined
     by a tree joint are left alone), and report lines for the bridges that are not represented.
     ``xyz`` are the node coordinates (m) that the element rows index. ``exclude_parts``: parts
-    represented otherwise (flex soft tissue)."""
+    represented otherwise (flex soft tissue). ``model`` (:data:`BRIDGE_MODELS`): ``"isotropic"``, a
+    pinned bar as stiff across as along; ``"bending"``, along E A / L and across 12 E I / L**3
+    (:func:`bar_stiffness`)."""
+    if model not in BRIDGE_MODELS:
+        raise ValueError(f"bridge model must be one of {', '.join(BRIDGE_MODELS)}, not {model!r}")
     touched: dict[int, set[int]] = defaultdict(set)
     rows_of: dict[int, list[np.ndarray]] = defaultdict(list)
     mass_of: dict[int, float] = defaultdict(float)
@@ -86,12 +110,21 @@ def bridge_closures(deck: Deck, units: UnitSystem, xyz: np.ndarray, owner: np.nd
                 report.add("PART", where, APPROXIMATED, f"stiff elastic part tying {body_names[a]} and "
                                                        f"{body_names[b]} at one point: not represented")
                 continue
-            k = e_pa * volume / length ** 2
-            closures.append(LoopClosure(f"bridge_{pid}_{body_names[a]}_{body_names[b]}", "connect",
-                                        body_names[a], body_names[b], 0.5 * (end_a + end_b), where, stiffness=k))
-            made.append(f"{body_names[a]}-{body_names[b]} k = {k / 1e3:.3g} kN/m (L = {length * 1e3:.1f} mm)")
+            k_axial, k_across = bar_stiffness(e_pa, volume, length)
+            name = f"bridge_{pid}_{body_names[a]}_{body_names[b]}"
+            mid = 0.5 * (end_a + end_b)
+            if model == "bending":
+                closures.append(LoopClosure(name, "connect", body_names[a], body_names[b], mid, where,
+                                            stiffness=k_across, ends=(end_a, end_b), axial_stiffness=k_axial))
+                made.append(f"{body_names[a]}-{body_names[b]} k = {k_axial / 1e3:.3g} kN/m along, "
+                            f"{k_across / 1e3:.3g} kN/m across (L = {length * 1e3:.1f} mm)")
+            else:
+                closures.append(LoopClosure(name, "connect", body_names[a], body_names[b], mid, where, stiffness=k_axial))
+                made.append(f"{body_names[a]}-{body_names[b]} k = {k_axial / 1e3:.3g} kN/m (L = {length * 1e3:.1f} mm)")
         if made:
+            how = ("a uniform round bar built in at both ends: bending, not twisting" if model == "bending"
+                   else "isotropic (bending stiffness over-estimated)")
             report.add("PART", where, APPROXIMATED,
-                       f"stiff elastic part (E = {e_pa / 1e6:.3g} MPa, V = {volume * 1e6:.3g} cm3): elastic pinned "
-                       f"bar(s) {'; '.join(made)}, isotropic (bending stiffness over-estimated)")
+                       f"stiff elastic part (E = {e_pa / 1e6:.3g} MPa, V = {volume * 1e6:.3g} cm3): elastic "
+                       f"{'bar' if model == 'bending' else 'pinned bar'}(s) {'; '.join(made)}, {how}")
     return closures

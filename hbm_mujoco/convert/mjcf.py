@@ -112,6 +112,7 @@ def build_mjcf(spec: OccupantSpec, mesh_dir: Path, meshdir_attr: str, *, timeste
     for lmk in spec.landmarks:
         landmarks.setdefault(lmk.body, []).append(lmk)
     origin_of: dict[str, np.ndarray] = {}
+    element_of: dict[str, ET.Element] = {}
     flexes: dict[str, list[FlexSpec]] = {}
     for f in spec.flexes:
         if f.dof == "full":
@@ -124,6 +125,7 @@ def build_mjcf(spec: OccupantSpec, mesh_dir: Path, meshdir_attr: str, *, timeste
         origin = b.com.copy() if (j is None or j.kind == "free") else j.anchor
         origin_of[name] = origin
         el = ET.SubElement(parent_el, "body", name=name, pos=fmt(origin - parent_origin), childclass="occupant")
+        element_of[name] = el
         I = b.inertia
         ET.SubElement(el, "inertial", pos=fmt(b.com - origin), mass=fmt(max(b.mass, 1e-6)),
                       fullinertia=fmt([I[0, 0], I[1, 1], I[2, 2], I[0, 1], I[0, 2], I[1, 2]]))
@@ -181,11 +183,35 @@ def build_mjcf(spec: OccupantSpec, mesh_dir: Path, meshdir_attr: str, *, timeste
                 w = body_invweight0[c.body1] + body_invweight0[c.body2]
                 el.set("solref", fmt(stop_solref(c.stiffness, w, impedance=_DEFAULT_IMPEDANCE)))
                 el.set("solimp", fmt(_solimp(_DEFAULT_IMPEDANCE)))
+            if c.ends is not None and c.axial_stiffness is not None:
+                _axial_spring(tendon, element_of, origin_of, c)
     for el in (tendon, equality, asset):
         if len(el) == 0:
             root.remove(el)
     ET.indent(root, space="  ")
     return root
+
+
+def _axial_spring(tendon: ET.Element, element_of: dict, origin_of: dict, c) -> None:
+    """The part of an elastic bar's axial stiffness that its connect (as stiff across as along)
+    does not give: a two-way spring on a spatial tendon between the bar's ends, at rest at their
+    distance. Undamped, as the deck's linear-elastic cartilage: the connect's critical damping
+    across the bar damps it along too (damping ratio sqrt(k_across / k_along), 0.08-0.33 for the
+    embedded deck); a damped tendon beside a soft connect shifts the connect's static stiffness
+    under the discrete integrator (measured: +25 % of k_across along the bar)."""
+    k = float(c.axial_stiffness) - float(c.stiffness or 0.0)
+    if not k > 0:
+        return
+    names = []
+    for body, end, tag in ((c.body1, c.ends[0], "a"), (c.body2, c.ends[1], "b")):
+        names.append(f"{c.name}_{tag}")
+        ET.SubElement(element_of[body], "site", name=names[-1], pos=fmt(np.asarray(end) - origin_of[body]),
+                      size="0.002", group="5")
+    length = float(np.linalg.norm(np.asarray(c.ends[0]) - np.asarray(c.ends[1])))
+    ten = ET.SubElement(tendon, "spatial", name=f"{c.name}_axial", stiffness=fmt(k), springlength=fmt(length),
+                        width="0.001", group="5")
+    for n in names:
+        ET.SubElement(ten, "site", site=n)
 
 
 def flex_node_body(f: FlexSpec, node: int) -> str:

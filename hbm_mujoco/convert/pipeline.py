@@ -31,7 +31,7 @@ from .joint_laws import DEFAULT_LAW_TOLERANCE, simplify_law
 from .report import APPROXIMATED, IGNORED, MAPPED, Report
 from .spec import Landmark, OccupantSpec
 from .surfaces import convex_hull, shell_triangles, solid_boundary, surface
-from .bridges import bridge_closures
+from .bridges import BRIDGE_MODELS, bridge_closures
 from .tree import build_tree, factorisation_cost, pick_root
 from .units import unit_system
 
@@ -75,7 +75,8 @@ def _safe(name: str) -> str:
 def occupant_spec(deck: Deck, *, name: str, units_name: str = "mm-ms-kg-kN", root: str | None = None,
                   report: Report | None = None, soft_tissue: str = "lumped",
                   flex: FlexOptions | None = None,
-                  law_tolerance: float = DEFAULT_LAW_TOLERANCE) -> tuple[OccupantSpec, Report]:
+                  law_tolerance: float = DEFAULT_LAW_TOLERANCE,
+                  bridges: str = "isotropic") -> tuple[OccupantSpec, Report]:
     """Map a read deck to an occupant spec in SI units (no files written).
 
     ``soft_tissue="lumped"`` puts deformable parts onto their bones (mass and contact hull);
@@ -142,7 +143,8 @@ def occupant_spec(deck: Deck, *, name: str, units_name: str = "mm-ms-kg-kN", roo
     # (with flex tissue: those not made flex pieces; the flesh is far softer than the threshold)
     tree_pairs = {frozenset((i, int(p))) for i, p in enumerate(parent) if p >= 0}
     closures += bridge_closures(deck, units, mesh.xyz, owner, deformable, [b.name for b in bodies],
-                                tree_pairs, report, exclude_parts=frozenset(p for f in flexes for p in f.part_ids))
+                                tree_pairs, report, exclude_parts=frozenset(p for f in flexes for p in f.part_ids),
+                                model=bridges)
 
     # landmarks: small titled node sets that no constraint uses (those tie nodes to bones)
     constraint_sets = {r.nsid for r in deck.extra_nodes if r.kind.endswith("_SET")}
@@ -281,7 +283,7 @@ def convert(deck_path: str | os.PathLike, outdir: str | os.PathLike, *, name: st
             missing_includes: str = "error", soft_tissue: str = "lumped", flex_dof: str = "trilinear",
             flex_cells: int | tuple[int, int, int] | None = None,
             flex_min_mass: float = DEFAULT_MIN_MASS,
-            law_tolerance: float = DEFAULT_LAW_TOLERANCE) -> ConversionResult:
+            law_tolerance: float = DEFAULT_LAW_TOLERANCE, bridges: str = "isotropic") -> ConversionResult:
     """Convert an LS-DYNA deck to ``outdir/<name>.xml``, meshes (``outdir/meshes`` or ``mesh_dir``)
     and ``outdir/conversion_report.{json,txt}``. Nothing is left behind on failure.
 
@@ -295,7 +297,11 @@ def convert(deck_path: str | os.PathLike, outdir: str | os.PathLike, *, name: st
     onto their bone: slivers of a few tetrahedra only ill-condition the solve. ``law_tolerance``:
     joint-law curves are simplified to within this fraction of their peak (default 1 %; 0 keeps
     every point: each curve point is one tendon spring, and the step time grows with their number).
+    ``bridges``: how stiff elastic parts between bones (costal cartilage) are represented,
+    ``"isotropic"`` (default) or ``"bending"`` (:mod:`.bridges`).
     """
+    if bridges not in BRIDGE_MODELS:
+        raise ValueError(f"bridges must be one of {', '.join(BRIDGE_MODELS)}, not {bridges!r}")
     if soft_tissue not in SOFT_TISSUE_MODES:  # fail before reading a large deck
         raise ValueError(f"soft_tissue must be one of {', '.join(SOFT_TISSUE_MODES)}, not {soft_tissue!r}")
     flex = FlexOptions(dof=flex_dof, cells=flex_cells, min_mass=flex_min_mass) if soft_tissue == "flex" else None
@@ -312,7 +318,7 @@ def convert(deck_path: str | os.PathLike, outdir: str | os.PathLike, *, name: st
     if not (len(deck.nodes) and (len(deck.shells) or len(deck.solids))):
         return _convert_partial(deck, outdir, name, unit_system(units), notes, law_tolerance)
     spec, report = occupant_spec(deck, name=name, units_name=units, root=root, soft_tissue=soft_tissue, flex=flex,
-                                 law_tolerance=law_tolerance)
+                                 law_tolerance=law_tolerance, bridges=bridges)
     report.notes += notes
 
     outdir.parent.mkdir(parents=True, exist_ok=True)
@@ -359,6 +365,8 @@ def convert(deck_path: str | os.PathLike, outdir: str | os.PathLike, *, name: st
                 if flex.cells is not None else "")
         if law_tolerance != DEFAULT_LAW_TOLERANCE:
             command += f" --law-tolerance {law_tolerance:g}"
+        if bridges != "isotropic":
+            command += f" --bridges {bridges}"
         (stage / "README.md").write_text(model_card.readme(name, deck_path.name, report, command))
         if mesh_dir is not None:
             _replace_dir(mesh_stage, mesh_target)

@@ -84,6 +84,10 @@ class LoopClosure:
     anchor: np.ndarray  # (3,) m, world
     source: str = ""
     stiffness: float | None = None  # N/m of an elastic connect (None: MuJoCo's default soft constraint)
+    # an elastic bar's ends (world, m; on body1 and body2) and its axial stiffness (N/m): the connect then
+    # carries ``stiffness`` across the bar and a spatial tendon spring between the ends the rest along it
+    ends: tuple[np.ndarray, np.ndarray] | None = None
+    axial_stiffness: float | None = None
 
 
 @dataclass
