@@ -14,6 +14,8 @@ Variants:
 - cartilage_bending: the deck converted with ``bridges="bending"``: the costal cartilage bars bend (across
   12 E I / L^3, 0.7-3 % of their axial stiffness; hbm_mujoco.convert.bridges): X 0.74, Y 0.46, Z 0.49,
   grand total 0.56.
+- cartilage_bending+cv_hinge_<k>: those bars with the costovertebral joints as hinges (cv_hinge_<k>):
+  0.49 for k = 0.87 and 20 (the hinged cage holds T8 back again: 81 mm).
 - cv_hinge_<k>: each costovertebral ball becomes a hinge about the rib neck axis (rib head to the
   centre-line point 21 mm along the rib: the costovertebral and costotransverse joints together),
   joint stiffness k N m/rad (0.87: J Biomech 2024, 163:111923, median ROM 13.2 deg at +/-0.1 N m).
@@ -69,7 +71,7 @@ def _write_model(out: Path, xml: str) -> Path:
     return path
 
 
-def cv_hinge(k: float, out: Path) -> Path:
+def cv_hinge(k: float, out: Path, base: Path = MODEL) -> Path:
     from hbm_mujoco.occupant.model import bone_key
     from hbm_mujoco.occupant.posture import build_posture
     from hbm_mujoco.occupant.skeleton import build_skeleton
@@ -84,15 +86,15 @@ def cv_hinge(k: float, out: Path) -> Path:
         return (f'<joint name="{m.group(1)}" type="hinge" axis="{axis[0]:.6f} {axis[1]:.6f} {axis[2]:.6f}" '
                 f'stiffness="{k:g}" />')
 
-    xml, n = CV_BALL.subn(hinge, MODEL.read_text())
+    xml, n = CV_BALL.subn(hinge, base.read_text())
     assert n == 24, f"expected 24 costovertebral balls, found {n}"
     return _write_model(out, xml)
 
 
-def cv_ball(k: float, out: Path) -> Path:
+def cv_ball(k: float, out: Path, base: Path = MODEL) -> Path:
     """Each costovertebral ball kept, with an isotropic rotational spring of k N m/rad to the settled
     pose (the deck has no stiffness for these joints; IRC-17-60 ref. [34] is not in the reference set)."""
-    xml, n = CV_BALL.subn(lambda m: f'<joint name="{m.group(1)}" type="ball" stiffness="{k:g}" />', MODEL.read_text())
+    xml, n = CV_BALL.subn(lambda m: f'<joint name="{m.group(1)}" type="ball" stiffness="{k:g}" />', base.read_text())
     assert n == 24, f"expected 24 costovertebral balls, found {n}"
     return _write_model(out, xml)
 
@@ -212,6 +214,8 @@ VARIANTS = {
     "committed": lambda out: MODEL,
     "reconverted": lambda out: reconverted(out),
     "cartilage_bending": lambda out: reconverted(out, bridges="bending"),
+    **{f"cartilage_bending+cv_hinge_{k:g}": (lambda out, k=k: cv_hinge(k, out, reconverted(out / "base", bridges="bending")))
+       for k in (0.87, 20.0)},
     "cv_hinge_0.87": lambda out: cv_hinge(0.87, out),
     "cv_hinge_20": lambda out: cv_hinge(20.0, out),
     "cv_hinge_200": lambda out: cv_hinge(200.0, out),
