@@ -12,13 +12,18 @@ from hbm_mujoco.convert import convert
 from .decks import bridge_deck
 
 
-@pytest.fixture(scope="module")
-def bridged(tmp_path_factory):
-    tmp = tmp_path_factory.mktemp("bridge")
+def _converted(tmp_path_factory, name: str, **options):
+    """The two-bone cartilage deck, converted with ``options``, and what it should give."""
+    tmp = tmp_path_factory.mktemp(name)
     text, expected = bridge_deck()
     deck = tmp / "bridge.k"
     deck.write_text(text)
-    return convert(deck, tmp / "out", root="T_BoneA"), expected
+    return convert(deck, tmp / "out", root="T_BoneA", **options), expected
+
+
+@pytest.fixture(scope="module")
+def bridged(tmp_path_factory):
+    return _converted(tmp_path_factory, "bridge")
 
 
 def test_cartilage_becomes_one_connect_with_the_parts_axial_stiffness(bridged):
@@ -53,11 +58,7 @@ def test_static_stretch_under_a_pulling_force_is_force_over_stiffness(bridged):
 
 @pytest.fixture(scope="module")
 def bending(tmp_path_factory):
-    tmp = tmp_path_factory.mktemp("bridge_bending")
-    text, expected = bridge_deck()
-    deck = tmp / "bridge.k"
-    deck.write_text(text)
-    return convert(deck, tmp / "out", root="T_BoneA", bridges="bending"), expected
+    return _converted(tmp_path_factory, "bridge_bending", bridges="bending")
 
 
 def _bar(e):
