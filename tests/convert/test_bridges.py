@@ -1,5 +1,6 @@
 """Stiff elastic parts between bones (costal cartilage) become elastic pinned bars whose static
-stiffness is the part's own E A / L (analytic), in C MuJoCo under the model's discrete integrator."""
+stiffness is the part's own E A / L (analytic), in C MuJoCo under the model's discrete integrator;
+with ``bridges="bending"``, bars of E A / L along and 12 E I / L^3 across."""
 
 from __future__ import annotations
 
