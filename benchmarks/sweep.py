@@ -123,6 +123,8 @@ def main() -> int:
     ap.add_argument("--warp-solver", choices=("CG", "Newton"), default="CG", help="warp engine's solver (default CG)")
     ap.add_argument("--warp-tolerance", type=float, default=None, help="warp engine's solver tolerance")
     ap.add_argument("--warp-iterations", type=int, default=None, help="warp engine's solver iteration cap")
+    ap.add_argument("--no-progress", action="store_true",
+                    help="no progress bar (keeps a remote run's log short)")
     args = ap.parse_args()
     from hbm_mujoco.sweep import engines
     from hbm_mujoco.sweep.warp_engine import WarpEngine
@@ -168,7 +170,7 @@ def main() -> int:
         with tempfile.TemporaryDirectory() as tmp:
             t0 = time.perf_counter()
             summary = sweep.run_sweep(study, Path(tmp) / "sweep", cache_dir=args.cache_dir, chunk=args.chunk,
-                                      nthread=args.threads, progress=True, engine=args.engine)
+                                      nthread=args.threads, progress=not args.no_progress, engine=args.engine)
             walls.append(time.perf_counter() - t0)
             chunks.append(summary.get("chunks", []))
             df = sweep.read_results(Path(tmp) / "sweep")
