@@ -253,6 +253,87 @@ def restraint_controls(lengths: np.ndarray, rest: np.ndarray, tension_only: np.n
     return control
 
 
+def _law_tension(e, k: float, end: EndCompliance | None):
+    """Tension (N) of a tension-only belt portion at elongations ``e`` (m): k e, or the series law."""
+    e = np.asarray(e, float)
+    return series_force(e, k, end) if end is not None else k * np.maximum(e, 0.0)
+
+
+def _law_kinks(k: float, end: EndCompliance | None) -> np.ndarray:
+    """Elongations (m) where a portion's tension law changes slope (slack at 0, the end's points)."""
+    return np.r_[0.0, _breakpoints(end, k)[0]] if end is not None else np.zeros(1)
+
+
+def capstan_transfer(e_a: float, e_b: float, k_a: float, k_b: float, end_a, end_b, ratio: float) -> float:
+    """Webbing (m) that passes from belt portion b into portion a through a ring where the
+    tensions may differ at most by ``ratio`` = exp(mu theta) (capstan friction): zero while
+    T_a / ratio <= T_b <= ratio T_a (the webbing sticks), else the amount after which the
+    tighter portion carries exactly ``ratio`` times the other's tension (it slides), negative
+    when the webbing moves from a into b. ``e_*``: elongations, ``k_*``: webbing stiffnesses,
+    ``end_*``: end compliances (tension laws as :func:`series_force`). The webbing is massless
+    and slides within one step (quasi-static), so the laws' piecewise-linear form gives the
+    amount exactly."""
+    t_a, t_b = float(_law_tension(e_a, k_a, end_a)), float(_law_tension(e_b, k_b, end_b))
+    if t_a > ratio * t_b:
+        sign, (e1, k1, n1), (e2, k2, n2) = 1.0, (e_a, k_a, end_a), (e_b, k_b, end_b)
+    elif t_b > ratio * t_a:
+        sign, (e1, k1, n1), (e2, k2, n2) = -1.0, (e_b, k_b, end_b), (e_a, k_a, end_a)
+    else:
+        return 0.0
+    # g(x) = T1(e1 - x) - ratio T2(e2 + x) falls from g(0) > 0 to g(e1) <= 0, linearly between kinks
+    cand = np.unique(np.clip(np.r_[0.0, e1, e1 - _law_kinks(k1, n1), _law_kinks(k2, n2) - e2], 0.0, e1))
+    g = _law_tension(e1 - cand, k1, n1) - ratio * _law_tension(e2 + cand, k2, n2)
+    j = int(np.argmax(g <= 0.0))
+    x = cand[j - 1] + g[j - 1] * (cand[j] - cand[j - 1]) / (g[j - 1] - g[j])
+    return sign * float(x)
+
+
+def wrap_angle(before: np.ndarray, ring: np.ndarray, after: np.ndarray) -> float:
+    """The angle (rad) the webbing turns through at ``ring`` on its way from ``before`` to ``after``."""
+    d_in, d_out = ring - before, after - ring
+    c = d_in @ d_out / (np.linalg.norm(d_in) * np.linalg.norm(d_out))
+    return float(np.arccos(np.clip(c, -1.0, 1.0)))
+
+
+@dataclass
+class SlipRing:
+    """A ring where the webbing passes between two tension-only belt portions with capstan
+    friction ``friction`` (mu): portion ``into`` ends at the ring and portion ``out_of`` starts
+    there (indices into the scene's restraints); ``sites`` (before, ring, after) give the wrap
+    angle, taken from the current positions every step. ``moved`` (m) is the webbing that has
+    passed into ``into`` since the run began: the rest lengths carry it, and :meth:`undo` puts
+    them back at the start of the next run."""
+
+    into: int
+    out_of: int
+    sites: tuple[int, int, int]
+    friction: float
+    moved: float = 0.0
+    _start: tuple[float, float] | None = None  # the two rest lengths when the webbing first moved
+
+    def slide(self, model, data, restraints) -> None:
+        """Before a step: let the webbing slide through the ring (``model.tendon_lengthspring``)."""
+        ra, rb = restraints[self.into], restraints[self.out_of]
+        theta = wrap_angle(*(data.site_xpos[s] for s in self.sites))
+        rest_a, rest_b = model.tendon_lengthspring[ra.tendon, 1], model.tendon_lengthspring[rb.tendon, 1]
+        dx = capstan_transfer(data.ten_length[ra.tendon] - rest_a, data.ten_length[rb.tendon] - rest_b,
+                              model.actuator_gainprm[ra.actuator, 0], model.actuator_gainprm[rb.actuator, 0],
+                              ra.end, rb.end, float(np.exp(self.friction * theta)))
+        if dx:
+            if self._start is None:
+                self._start = (float(rest_a), float(rest_b))
+            model.tendon_lengthspring[ra.tendon, 1] += dx
+            model.tendon_lengthspring[rb.tendon, 1] -= dx
+            self.moved += dx
+
+    def undo(self, model, restraints) -> None:
+        """Back to the rest lengths the run started from, exactly (an edit made before it is kept)."""
+        if self._start is not None:
+            model.tendon_lengthspring[restraints[self.into].tendon, 1] = self._start[0]
+            model.tendon_lengthspring[restraints[self.out_of].tendon, 1] = self._start[1]
+        self.moved, self._start = 0.0, None
+
+
 @functools.lru_cache(maxsize=64)
 def restraint_index(restraints: tuple) -> tuple[np.ndarray, np.ndarray, np.ndarray, tuple | None]:
     """Tendon ids, actuator ids, tension-only flags and end compliances (None when no restraint

@@ -7,6 +7,8 @@ knee bolster and foot rest. Friction from the SAFER HBM set-up of the same test:
 seat pan, 0.05 on the seat back. The belt's ends as in that set-up too (``belt_end_compliance``):
 the D-ring end runs into a locked retractor, and the buckle end of the shoulder belt and both
 ends of the lap belt sit on anchor springs, in series with the webbing (``belts.SAFER_*``).
+The shoulder and lap belts are separate there; ``tongue_friction`` makes them one webbing that
+slides through the buckle's tongue with that friction (capstan, ``belts.SlipRing``).
 
 Sequence: 500 ms of settling under gravity with global damping (the paper's pre-simulation;
 hands held at the lap), then the belt is tightened and the deceleration pulse is applied
@@ -25,7 +27,7 @@ import numpy as np
 
 from . import belts, loadcase
 from .seats import add_fitted_seat
-from .common import (file_hash, head_chest_contact, occupant_surface, place_root, release_overlapping_head_chest,
+from .common import (TaskError, file_hash, head_chest_contact, occupant_surface, place_root, release_overlapping_head_chest,
                      rotation_y, scale_joint_laws, site_name)
 from .pulses import Pulse, pulse_option
 
@@ -49,6 +51,9 @@ class Config:
     webbing: belts.Webbing = field(default_factory=belts.Webbing)
     belt_slack: float = 0.0  # m added to the snug belt length
     belt_end_compliance: bool = True  # SAFER set-up: retractor at the D-ring, anchor springs at the other ends
+    # None: the buckle holds the shoulder and lap belts' ends (separate belts, as in the SAFER set-up);
+    # a friction coefficient: one webbing sliding through the buckle's tongue (capstan, belts.SlipRing)
+    tongue_friction: float | None = None
     knee_spring_n_per_mm: float = 200.0  # paper
     settle_damping: float = 20.0  # 1/s: global damping of the settling (v -= c v dt)
     cache_dir: str | Path | None = None  # settled states (default ~/.cache/hbm-mujoco)
@@ -115,6 +120,14 @@ class Scene(loadcase.TranslatingBuckScene):
                                                     belt_ends=ends)
         self.knee_ids = [r.tendon for r in self.knee_restraints]
         self.bind_landmarks(self.model)
+        if cfg.tongue_friction is not None:
+            if not (np.isfinite(cfg.tongue_friction) and cfg.tongue_friction >= 0):
+                raise TaskError(f"tongue_friction must be a friction coefficient >= 0 (or None), "
+                                         f"got {cfg.tongue_friction!r}")
+            ids = tuple(self.model.site(n).id for n in ("belt_lower_chest", "belt_buckle", "belt_left_asis"))
+            self.slip_rings = (belts.SlipRing(into=belts.BELT_TENDONS.index("belt_lower_shoulder"),
+                                              out_of=belts.BELT_TENDONS.index("belt_lap"), sites=ids,
+                                              friction=float(cfg.tongue_friction)),)
 
     # -- settling and loading ----------------------------------------------------------
     def settle_key(self) -> dict:

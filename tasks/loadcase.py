@@ -70,6 +70,7 @@ class Scene:
 
     task_name = "load_case"
     restraints: tuple = ()  # belts.Restraint: springs applied explicitly through tendon motors
+    slip_rings: tuple = ()  # belts.SlipRing: webbing passing between two of the restraints
 
     def __init__(self, cfg):
         self.cfg = cfg
@@ -110,12 +111,16 @@ class Scene:
         d.qpos[:] = self.settled_qpos
         d.qvel[:] = self.settled_qvel
         d.time = 0.0
+        for ring in self.slip_rings:  # the webbing where the last run started
+            ring.undo(m, self.restraints)
         self.start(m, d)
         mujoco.mj_forward(m, d)
 
     def before_step(self, m, d) -> None:
         """Everything set before a physics step: the loading and the restraint springs' forces."""
         self.apply_loading(m, d)
+        for ring in self.slip_rings:
+            ring.slide(m, d, self.restraints)
         restraint_ctrl(m, d, self.restraints)
 
     def channel_values(self, m, d) -> dict[str, float]:

@@ -263,6 +263,14 @@ class _DataView:
 CHECK_FIELDS = ("time", "qpos", "qvel", "cvel")
 
 
+def slip_ring_reason(scene) -> str | None:
+    """Why a batched engine cannot run a scene whose belt slides through a ring (webbing state
+    that each simulation carries in its rest lengths), or None."""
+    if getattr(scene, "slip_rings", ()):
+        return "the belt slides through its tongue (tongue_friction): that webbing state runs in the serial engine only"
+    return None
+
+
 class BatchEngine(Engine):
     """``mujoco.batch.Batch``: C, float64, threaded over the variants of a chunk."""
 
@@ -274,6 +282,9 @@ class BatchEngine(Engine):
         self.vectorised = vectorised  # the task's gravity_table and channel_values_batch where it has them
         self.legacy_gravity = legacy_gravity
         self.max_w, self.max_v = max_angular_speed, max_speed
+
+    def unsupported(self, scene, edits=None) -> str | None:
+        return slip_ring_reason(scene)
 
     def hook_fields(self, scene) -> set[str]:
         """MjData fields the task's start/reference/before_step/channel_values use."""

@@ -48,7 +48,7 @@ import mujoco
 import numpy as np
 
 from .engines import (BatchEngine, Engine, Outcome, _DataView, _ModelView, _Samples, channel_rows, failure_location,
-                      fill_outcomes, gravity_tables, screen_states)
+                      fill_outcomes, gravity_tables, screen_states, slip_ring_reason)
 from .law_tables import consumed_by_tables, kept_tendons, tables_for
 from .variants import variant_scene
 
@@ -92,6 +92,8 @@ class WarpEngine(Engine):
             wp, _ = _warp_modules()
         except ImportError as exc:
             return f"MuJoCo Warp is not installed ({exc.name}; pip install 'hbm-mujoco[gpu]')"
+        if slip_ring_reason(scene):
+            reasons.append(slip_ring_reason(scene))
         if not hasattr(scene, "gravity_table"):
             reasons.append(f"the {getattr(scene, 'task_name', 'task')} loading is not a gravity table "
                            "(a driven buck or T1: per-step host hooks)")

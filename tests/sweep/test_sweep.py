@@ -293,13 +293,28 @@ def test_task_option_groups_settle_once_each(tmp_path, cache):
     assert df.groupby("rot")["settle"].nunique().tolist() == [1, 1] and df["settle"].nunique() == 2
 
 
+def test_tongue_friction_sweeps_in_the_serial_engine(tmp_path, cache):
+    """A belt sliding through its tongue carries webbing state per run: the batched engines refuse
+    it, so auto runs the serial engine; the groups share one settled state (friction acts after it)."""
+    text = study_text("full_factorial", """
+        [parameters.tongue_mu]
+        kind = "task"
+        option = "tongue_friction"
+        values = [0.0, 0.5]
+    """)
+    s = sweep.run_sweep(parse(text), tmp_path / "t", cache_dir=cache, progress=False)
+    assert s["ok"] == 2 and s["groups"] == 2
+    df = pd.read_parquet(tmp_path / "t" / "results.parquet")
+    assert set(df["engine"]) == {"serial"} and df["settle"].nunique() == 1
+
+
 def test_ray_local_spreads_chunks(tmp_path, cache):
     pytest.importorskip("ray")
     study = parse(study_text("full_factorial", "[parameters.p]\nkind = 'pulse_scale'\nvalues = [1.0, 1.2, 1.4]\n"))
     s = sweep.run_sweep(study, tmp_path / "r", cache_dir=cache, progress=False, ray_address="local", chunk=2,
                         nthread=1)
     assert s["ok"] == 3
-    local = sweep.run_sweep(study, tmp_path / "l", cache_dir=cache, progress=False)
+    assert sweep.run_sweep(study, tmp_path / "l", cache_dir=cache, progress=False)["ok"] == 3
     a, b = pd.read_parquet(tmp_path / "r" / "results.parquet"), pd.read_parquet(tmp_path / "l" / "results.parquet")
     np.testing.assert_allclose(a["head_cg_x_m_peak"], b["head_cg_x_m_peak"], rtol=1e-9)
 
