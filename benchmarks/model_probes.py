@@ -28,6 +28,8 @@ Variants:
 - ac_welded: the acromioclavicular balls removed (clavicle and scapula one body).
 - webbing_E_half: the committed model with half the webbing modulus (task option ``webbing``).
 - clavicle_ring: the clavicles may carry the belt's rings (a patch of tasks/belts.py for the run).
+- tongue_mu_<mu>: one webbing through the buckle's tongue with friction mu (task option ``tongue_friction``)
+  instead of the SAFER set-up's separate lap and shoulder belts (0: grand total 0.54; 0.2: 0.56).
 - cartilage_x<f>: the 20 rib-sternum bridges (costal cartilage) with f x their stiffness: the chest's
   compliance that rigid ribs lack (0.1: X 0.73, Y 0.53, Z 0.46, grand total 0.58; 0.01: 0.57).
 - armature_<A>: every occupant joint with A kg m^2 (kg on slides) of armature: what conditioning the
@@ -228,6 +230,7 @@ VARIANTS = {
     "ac_welded": ac_welded,
     "loop_joint_hard": loop_joint_hard,
     "webbing_E_half": lambda out: (MODEL, {"webbing": Webbing(youngs_modulus=WEBBING_E / 2)}),
+    **{f"tongue_mu_{mu:g}": (lambda out, mu=mu: (MODEL, {"tongue_friction": mu})) for mu in (0.0, 0.2)},
     "clavicle_ring": clavicle_ring,
     "armature_1e-5": lambda out: armature(1e-5, out),
     "cartilage_x0.1": lambda out: cartilage_scaled(0.1, out),
