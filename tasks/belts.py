@@ -326,6 +326,10 @@ class SlipRing:
             model.tendon_lengthspring[rb.tendon, 1] -= dx
             self.moved += dx
 
+    def fresh(self) -> "SlipRing":
+        """The same ring with no webbing moved yet (one a simulation: the state is per run)."""
+        return SlipRing(self.into, self.out_of, self.sites, self.friction)
+
     def undo(self, model, restraints) -> None:
         """Back to the rest lengths the run started from, exactly (an edit made before it is kept)."""
         if self._start is not None:

@@ -264,10 +264,11 @@ CHECK_FIELDS = ("time", "qpos", "qvel", "cvel")
 
 
 def slip_ring_reason(scene) -> str | None:
-    """Why a batched engine cannot run a scene whose belt slides through a ring (webbing state
-    that each simulation carries in its rest lengths), or None."""
+    """Why the GPU engine cannot run a scene whose belt slides through a ring (webbing state that
+    each simulation carries in its rest lengths, moved by host code every step), or None."""
     if getattr(scene, "slip_rings", ()):
-        return "the belt slides through its tongue (tongue_friction): that webbing state runs in the serial engine only"
+        return ("the belt slides through its tongue (tongue_friction): that webbing state runs in the batch and "
+                "serial engines only")
     return None
 
 
@@ -283,9 +284,6 @@ class BatchEngine(Engine):
         self.legacy_gravity = legacy_gravity
         self.max_w, self.max_v = max_angular_speed, max_speed
 
-    def unsupported(self, scene, edits=None) -> str | None:
-        return slip_ring_reason(scene)
-
     def hook_fields(self, scene) -> set[str]:
         """MjData fields the task's start/reference/before_step/channel_values use."""
         m = copy.copy(scene.model)
@@ -293,6 +291,7 @@ class BatchEngine(Engine):
         d.qpos[:], d.qvel[:] = scene.settled_qpos, scene.settled_qvel
         rec = _Recorder(d)
         sv = copy.copy(scene)
+        sv.slip_rings = tuple(r.fresh() for r in getattr(scene, "slip_rings", ()))
         sv.start(m, rec)
         mujoco.mj_forward(m, d)
         sv.reference(m, rec)
@@ -321,6 +320,13 @@ class BatchEngine(Engine):
                 setconst |= e.needs_setconst
         if setconst:
             b.set_const()
+        if getattr(scene, "slip_rings", ()):
+            # the webbing slides: each simulation's belt rest lengths are its own state (from the
+            # tightened belt, the scene's own last run undone, and any edit of them kept)
+            for ring in scene.slip_rings:
+                ring.undo(m, scene.restraints)
+            if "tendon_lengthspring" not in rows:
+                rows["tendon_lengthspring"] = np.repeat(m.tendon_lengthspring[None], n, axis=0)
         scenes, models, datas = [], [], []
         for i, v in enumerate(variants):
             scenes.append(variant_scene(scene, v.values, loading))
@@ -356,6 +362,7 @@ class BatchEngine(Engine):
 
             table = gravity_tables(scenes, nstep, dt)
             restraints = list(getattr(scene, "restraints", []))
+            slipping = bool(getattr(scene, "slip_rings", ()))
             if restraints:
                 r_ten, r_act, r_one_sided, r_ends = restraint_index(tuple(restraints))
                 # rest lengths and gains per simulation (a sweep may edit either), fixed during the run
@@ -377,6 +384,11 @@ class BatchEngine(Engine):
                 break
             if vector:  # what each scene's before_step would set, for all simulations at once
                 gravity[sims] = table[k, sims]
+                if slipping:  # the webbing through its rings, per simulation (as its before_step)
+                    for i in sims:
+                        for ring in scenes[i].slip_rings:
+                            ring.slide(models[i], datas[i], restraints)
+                    r_rest = restraint_springs(m, rows, r_ten, r_act, n)[0]
                 if len(restraints):
                     bound["ctrl"][np.ix_(sims, r_act)] = restraint_controls(bound["ten_length"][np.ix_(sims, r_ten)],
                                                                             r_rest[sims], r_one_sided, r_gain[sims], r_ends)

@@ -224,6 +224,29 @@ def test_batch_agrees_with_single_c_run(scene, cache):
     assert len(set(heads)) == 3 and min(heads) > 0  # the variants differ, the head moves forward
 
 
+def test_batch_agrees_with_single_c_run_with_the_belt_sliding_through_its_tongue(scene, cache):
+    """Each simulation carries its own webbing state (the rest lengths moved by the capstan slip),
+    a rest-length edit included: the batch engine gives the serial run's peaks to round-off."""
+    preload = LAP_SLACK.replace("high = 0.01", "high = -0.005")  # a lap belt taut from the start: it slides
+    text = study_text("lhs", preload + ALL_KINDS.split("[parameters.mu]")[0], n=3).replace(
+        "settle_ms = 100", "settle_ms = 100\ntongue_friction = 0.0")
+    study = parse(text)
+    vs = sweep.make_variants(study, sweep.sample(study))
+    tongue = build_scene("frontal_sled", {**OPTIONS, "tongue_friction": 0.0}, cache)
+    rows = {engine: [r for part in _run_group(study, study.task_options(), vs, engine, 2, cache, 8, scene=tongue)
+                     for r in part] for engine in ("batch", "serial")}
+    separate = [r for part in _run_group(parse(text.replace("tongue_friction = 0.0", "")),
+                                         OPTIONS | {"settle_ms": 100.0}, vs, "batch", 2, cache, 8, scene=scene)
+                for r in part]
+    for a, b, c in zip(rows["batch"], rows["serial"], separate):
+        assert a["engine"] == "batch" and a["status"] == b["status"] == "ok"
+        for k in a:
+            if k.endswith("_peak"):
+                assert a[k] == pytest.approx(b[k], rel=1e-9, abs=1e-12), k
+        # and the webbing did slide: the taut lap belt pulled the lower shoulder belt taut too
+        assert a["belt_lower_shoulder_force_n_peak"] > c["belt_lower_shoulder_force_n_peak"] + 20.0
+
+
 # -- failures, resume, outputs ----------------------------------------------------------------
 
 FAILING = """
@@ -293,9 +316,8 @@ def test_task_option_groups_settle_once_each(tmp_path, cache):
     assert df.groupby("rot")["settle"].nunique().tolist() == [1, 1] and df["settle"].nunique() == 2
 
 
-def test_tongue_friction_sweeps_in_the_serial_engine(tmp_path, cache):
-    """A belt sliding through its tongue carries webbing state per run: the batched engines refuse
-    it, so auto runs the serial engine; the groups share one settled state (friction acts after it)."""
+def test_tongue_friction_sweeps_in_the_batch_engine(tmp_path, cache):
+    """A tongue-friction study: one group a value, sharing one settled state (friction acts after it)."""
     text = study_text("full_factorial", """
         [parameters.tongue_mu]
         kind = "task"
@@ -305,7 +327,7 @@ def test_tongue_friction_sweeps_in_the_serial_engine(tmp_path, cache):
     s = sweep.run_sweep(parse(text), tmp_path / "t", cache_dir=cache, progress=False)
     assert s["ok"] == 2 and s["groups"] == 2
     df = pd.read_parquet(tmp_path / "t" / "results.parquet")
-    assert set(df["engine"]) == {"serial"} and df["settle"].nunique() == 1
+    assert set(df["engine"]) == {"batch"} and df["settle"].nunique() == 1
 
 
 def test_ray_local_spreads_chunks(tmp_path, cache):
