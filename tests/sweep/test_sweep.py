@@ -300,34 +300,32 @@ def test_cli_sweep_writes_results_and_plots(tmp_path, cache):
                  "--no-progress"]) == 2
 
 
-def test_task_option_groups_settle_once_each(tmp_path, cache):
-    text = study_text("full_factorial", """
-        [parameters.rot]
-        kind = "task"
-        option = "occupant_rotation_deg"
-        values = [8.0, 12.0]
-        [parameters.p]
-        kind = "pulse_scale"
-        values = [1.0, 1.5]
-    """)
-    s = sweep.run_sweep(parse(text), tmp_path / "g", cache_dir=cache, progress=False)
-    assert s["groups"] == 2 and s["ok"] == 4
+ROTATION_AND_PULSE = """
+    [parameters.rot]
+    kind = "task"
+    option = "occupant_rotation_deg"
+    values = [8.0, 12.0]
+    [parameters.p]
+    kind = "pulse_scale"
+    values = [1.0, 1.5]
+"""
+TONGUE_FRICTION = """
+    [parameters.tongue_mu]
+    kind = "task"
+    option = "tongue_friction"
+    values = [0.0, 0.5]
+"""
+
+
+@pytest.mark.parametrize("params, ok, settles", [(ROTATION_AND_PULSE, 4, 2), (TONGUE_FRICTION, 2, 1)],
+                         ids=["posture: a settled state a value", "tongue friction: acts after settling"])
+def test_task_option_groups_settle_once_each(tmp_path, cache, params, ok, settles):
+    s = sweep.run_sweep(parse(study_text("full_factorial", params)), tmp_path / "g", cache_dir=cache, progress=False)
+    assert s["groups"] == 2 and s["ok"] == ok
     df = pd.read_parquet(tmp_path / "g" / "results.parquet")
-    assert df.groupby("rot")["settle"].nunique().tolist() == [1, 1] and df["settle"].nunique() == 2
-
-
-def test_tongue_friction_sweeps_in_the_batch_engine(tmp_path, cache):
-    """A tongue-friction study: one group a value, sharing one settled state (friction acts after it)."""
-    text = study_text("full_factorial", """
-        [parameters.tongue_mu]
-        kind = "task"
-        option = "tongue_friction"
-        values = [0.0, 0.5]
-    """)
-    s = sweep.run_sweep(parse(text), tmp_path / "t", cache_dir=cache, progress=False)
-    assert s["ok"] == 2 and s["groups"] == 2
-    df = pd.read_parquet(tmp_path / "t" / "results.parquet")
-    assert set(df["engine"]) == {"batch"} and df["settle"].nunique() == 1
+    option = df.columns[df.columns.isin(["rot", "tongue_mu"])][0]
+    assert df.groupby(option)["settle"].nunique().tolist() == [1, 1] and df["settle"].nunique() == settles
+    assert set(df["engine"]) == {"batch"}
 
 
 def test_ray_local_spreads_chunks(tmp_path, cache):
