@@ -263,13 +263,12 @@ class _DataView:
 CHECK_FIELDS = ("time", "qpos", "qvel", "cvel")
 
 
-def slip_ring_reason(scene) -> str | None:
-    """Why the GPU engine cannot run a scene whose belt slides through a ring (webbing state that
-    each simulation carries in its rest lengths, moved by host code every step), or None."""
-    if getattr(scene, "slip_rings", ()):
-        return ("the belt slides through its tongue (tongue_friction): that webbing state runs in the batch and "
-                "serial engines only")
-    return None
+def start_rest_lengths(scene) -> None:
+    """The scene's model back at its tightened belt rest lengths, where a belt's webbing slides
+    through a ring (a run of the scene's own may have moved it): where each engine's per-variant
+    webbing state starts."""
+    for ring in getattr(scene, "slip_rings", ()):
+        ring.undo(scene.model, scene.restraints)
 
 
 class BatchEngine(Engine):
@@ -323,8 +322,7 @@ class BatchEngine(Engine):
         if getattr(scene, "slip_rings", ()):
             # the webbing slides: each simulation's belt rest lengths are its own state (from the
             # tightened belt, the scene's own last run undone, and any edit of them kept)
-            for ring in scene.slip_rings:
-                ring.undo(m, scene.restraints)
+            start_rest_lengths(scene)
             if "tendon_lengthspring" not in rows:
                 rows["tendon_lengthspring"] = np.repeat(m.tendon_lengthspring[None], n, axis=0)
         scenes, models, datas = [], [], []

@@ -48,7 +48,7 @@ import mujoco
 import numpy as np
 
 from .engines import (BatchEngine, Engine, Outcome, _DataView, _ModelView, _Samples, channel_rows, failure_location,
-                      fill_outcomes, gravity_tables, screen_states, slip_ring_reason)
+                      fill_outcomes, gravity_tables, screen_states, start_rest_lengths)
 from .law_tables import consumed_by_tables, kept_tendons, tables_for
 from .variants import variant_scene
 
@@ -92,8 +92,6 @@ class WarpEngine(Engine):
             wp, _ = _warp_modules()
         except ImportError as exc:
             return f"MuJoCo Warp is not installed ({exc.name}; pip install 'hbm-mujoco[gpu]')"
-        if slip_ring_reason(scene):
-            reasons.append(slip_ring_reason(scene))
         if not hasattr(scene, "gravity_table"):
             reasons.append(f"the {getattr(scene, 'task_name', 'task')} loading is not a gravity table "
                            "(a driven buck or T1: per-step host hooks)")
@@ -117,6 +115,7 @@ class WarpEngine(Engine):
             raise ValueError(f"engine warp cannot run this chunk: {why}")
         wp, mjw = _warp_modules()
         t_start = time.perf_counter()
+        start_rest_lengths(scene)
         m = copy.copy(scene.model)
         n = len(variants)
         d = mujoco.MjData(m)
@@ -201,7 +200,8 @@ class WarpEngine(Engine):
         warning = np.zeros((n, len(d.warning), 2), int)
         datas = [_DataView(bound, i, warning) for i in range(n)]
 
-        staged = [f for f in fields if f != "time"] + ["solver_niter"]
+        rings = tuple(getattr(scene, "slip_rings", ()))
+        staged = [f for f in fields if f != "time"] + ["solver_niter"] + (["restraint_rest"] if rings else [])
         if laws is not None and "energy" in fields:  # the law joints' springs, for the energy (fetch)
             staged += ["jnt_stiffness", "qpos_spring"]
         staging_sets: list[dict] = [{}, {}]  # two sets: the host reads one while the device fills the other
@@ -212,7 +212,7 @@ class WarpEngine(Engine):
             returns the event that marks the copies done (None on a CPU device)."""
             staging = staging_sets[which]
             for f in staged:
-                src = getattr(mw if f in ("jnt_stiffness", "qpos_spring") else dw, f)
+                src = r_args[2] if f == "restraint_rest" else getattr(mw if f in ("jnt_stiffness", "qpos_spring") else dw, f)
                 if f not in staging:
                     staging[f] = wp.empty(src.shape, dtype=src.dtype, device="cpu", pinned=src.device.is_cuda)
                 wp.copy(staging[f], src)
@@ -229,6 +229,8 @@ class WarpEngine(Engine):
             waited[0] += time.perf_counter() - t_wait
             staging = staging_sets[which]
             niter.append(staging["solver_niter"].numpy()[alive].copy())
+            if rings:  # the belt's rest lengths as the webbing has slid, for the belt-force channels
+                rows["tendon_lengthspring"][:, tendons, 1] = staging["restraint_rest"].numpy()
             for f in fields:
                 if f == "time":
                     bound[f] = np.full(n, t)
@@ -296,6 +298,16 @@ class WarpEngine(Engine):
                        wp.array(end_deflection, dtype=float, device=device),
                        wp.array(end_points, dtype=int, device=device)]
 
+        ring_args = None
+        if rings:
+            if "tendon_lengthspring" not in rows:
+                rows["tendon_lengthspring"] = np.repeat(m.tendon_lengthspring[None], n, axis=0)
+            ring_args = [wp.array(np.array([r.into for r in rings], np.int32), dtype=int, device=device),
+                         wp.array(np.array([r.out_of for r in rings], np.int32), dtype=int, device=device),
+                         wp.array(np.array([r.sites for r in rings], np.int32), dtype=int, device=device),
+                         wp.array(np.array([r.friction for r in rings], np.float32), dtype=float, device=device)]
+            rest_at_start = wp.clone(r_args[2])
+
         def set_gravity() -> None:
             wp.launch(_warp_kernels.gravity_at_step, dim=n, inputs=[step_counter, gravity_table], outputs=[gravity],
                       device=device)
@@ -305,6 +317,10 @@ class WarpEngine(Engine):
             if law_args is not None:
                 wp.launch(_warp_kernels.joint_laws, dim=(n, len(laws.joints)), inputs=[dw.qpos, *law_args],
                           outputs=[dw.qfrc_applied, mw.jnt_stiffness, mw.qpos_spring], device=device)
+            if ring_args is not None:
+                wp.launch(_warp_kernels.slip_rings, dim=(n, len(rings)),
+                          inputs=[dw.ten_length, dw.ten_velocity, dw.site_xpos, r_args[0], r_args[4], *r_args[5:],
+                                  *ring_args, lead], outputs=[r_args[2]], device=device)
             if r_args is not None:
                 wp.launch(_warp_kernels.restraint_ctrl, dim=(n, len(rs)),
                           inputs=[dw.ten_length, dw.ten_velocity, *r_args, lead], outputs=[dw.ctrl], device=device)
@@ -326,6 +342,8 @@ class WarpEngine(Engine):
         wp.synchronize()
         _copy_into(dw, start)
         del start
+        if ring_args is not None:  # the webbing where it was before the throw-away step
+            wp.copy(r_args[2], rest_at_start)
         step_counter.zero_()
         stage(0)
         fetch(0.0)

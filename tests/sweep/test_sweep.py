@@ -438,6 +438,26 @@ def test_warp_engine_agrees_with_single_c_run(scene, cache):
     assert len({r["head_cg_x_m_peak"] for r in rows["warp"]}) == 3
 
 
+def test_warp_engine_agrees_with_the_belt_sliding_through_its_tongue(cache):
+    """The capstan slip on the device (bisection in float32) against the C single run's exact law,
+    the lap belt taut from the start so that the webbing slides at once."""
+    pytest.importorskip("warp", reason="MuJoCo Warp not installed (pip install 'hbm-mujoco[gpu]')")
+    pytest.importorskip("mujoco_warp", reason="MuJoCo Warp not installed (pip install 'hbm-mujoco[gpu]')")
+    preload = LAP_SLACK.replace("high = 0.01", "high = -0.005")
+    study = parse(study_text("lhs", WARP_KINDS + preload, n=2).replace("settle_ms = 100",
+                                                                       "settle_ms = 100\ntongue_friction = 0.2"))
+    vs = sweep.make_variants(study, sweep.sample(study))
+    tongue = build_scene("frontal_sled", {**OPTIONS, "tongue_friction": 0.2}, cache)
+    rows = {e: [r for part in _run_group(study, study.task_options(), vs, e, 2, cache, 8, scene=tongue) for r in part]
+            for e in ("warp", "serial")}
+    for a, b in zip(rows["warp"], rows["serial"]):
+        assert a["engine"] == "warp" and a["status"] == b["status"] == "ok", (a, b)
+        assert a["head_cg_x_m_peak"] == pytest.approx(b["head_cg_x_m_peak"], rel=0.01)
+        for belt in ("lap", "lower_shoulder"):
+            assert a[f"belt_{belt}_force_n_peak"] == pytest.approx(b[f"belt_{belt}_force_n_peak"], rel=0.02, abs=5.0)
+        assert b["belt_lower_shoulder_force_n_peak"] > 100.0  # the lap belt pulled webbing through the tongue
+
+
 def test_vectorised_channels_equal_the_per_world_ones(scene):
     """The frontal sled's channel_values_batch (the GPU engine's) gives what channel_values gives,
     world by world, with a per-world belt stiffness."""

@@ -9,7 +9,6 @@ import pytest
 
 from hbm_mujoco import tasks
 from hbm_mujoco.sweep.engines import BatchEngine
-from hbm_mujoco.sweep.warp_engine import WarpEngine
 from hbm_mujoco.tasks.common import EMBEDDED_MODEL, TaskError
 from tasks.belts import SAFER_ANCHOR_END, _law_tension, capstan_transfer, wrap_angle
 
@@ -73,8 +72,7 @@ def test_frictionless_tongue_equalises_the_belts_and_conserves_the_webbing(tmp_p
     env.reset()  # the next run starts from the tightened belt again, exactly
     np.testing.assert_array_equal(m.tendon_lengthspring[[lower, lap], 1], rest0)
     assert scene.slip_rings[0].moved == 0.0
-    # the GPU engine carries no such webbing state: it refuses; the batch engine runs it
-    assert "tongue_friction" in WarpEngine(allow_cpu=True).unsupported(scene)
+    # the batched engines carry the webbing state per simulation (tests/sweep: they agree with this run)
     assert BatchEngine().unsupported(scene) is None
 
 
