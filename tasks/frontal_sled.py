@@ -27,7 +27,7 @@ import numpy as np
 
 from . import belts, loadcase
 from .seats import add_fitted_seat
-from .common import (TaskError, file_hash, head_chest_contact, occupant_surface, place_root, release_overlapping_head_chest,
+from .common import (file_hash, head_chest_contact, occupant_surface, place_root, release_overlapping_head_chest,
                      rotation_y, scale_joint_laws, site_name)
 from .pulses import Pulse, pulse_option
 
@@ -120,14 +120,7 @@ class Scene(loadcase.TranslatingBuckScene):
                                                     belt_ends=ends)
         self.knee_ids = [r.tendon for r in self.knee_restraints]
         self.bind_landmarks(self.model)
-        if cfg.tongue_friction is not None:
-            if not (np.isfinite(cfg.tongue_friction) and cfg.tongue_friction >= 0):
-                raise TaskError(f"tongue_friction must be a friction coefficient >= 0 (or None), "
-                                         f"got {cfg.tongue_friction!r}")
-            ids = tuple(self.model.site(n).id for n in ("belt_lower_chest", "belt_buckle", "belt_left_asis"))
-            self.slip_rings = (belts.SlipRing(into=belts.BELT_TENDONS.index("belt_lower_shoulder"),
-                                              out_of=belts.BELT_TENDONS.index("belt_lap"), sites=ids,
-                                              friction=float(cfg.tongue_friction)),)
+        self.bind_tongue(self.model, cfg.tongue_friction)
 
     # -- settling and loading ----------------------------------------------------------
     def settle_key(self) -> dict:

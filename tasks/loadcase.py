@@ -18,9 +18,9 @@ from dm_control import mujoco as dm_mujoco
 from dm_control.rl import control
 from dm_control.suite import base
 
-from .belts import (BELT_TENDONS, restraint_controls, restraint_ctrl, restraint_index, restraint_springs,
+from .belts import (BELT_TENDONS, SlipRing, restraint_controls, restraint_ctrl, restraint_index, restraint_springs,
                     restraints_of, tensions)
-from .common import Channels, check_state, file_hash, model_path, occupant_spec, settle_cache_path
+from .common import Channels, TaskError, check_state, file_hash, model_path, occupant_spec, settle_cache_path
 
 GRAVITY = 9.81
 
@@ -143,6 +143,20 @@ class Scene:
         two_way = restraints_of(m, springs, tension_only=False)
         self.restraints = self.belt_restraints + two_way
         return two_way
+
+    def bind_tongue(self, m, friction: float | None) -> None:
+        """With a ``friction`` coefficient, one webbing for the shoulder and lap belts, sliding
+        through the buckle's tongue (``slip_rings``: a capstan ring between the lower shoulder
+        belt and the lap belt, its wrap angle from the sites before, at and after the buckle);
+        None keeps them separate belts whose ends the buckle holds."""
+        if friction is None:
+            self.slip_rings = ()
+            return
+        if not (np.isfinite(friction) and friction >= 0):
+            raise TaskError(f"tongue_friction must be a friction coefficient >= 0 (or None), got {friction!r}")
+        sites = tuple(m.site(n).id for n in ("belt_lower_chest", "belt_buckle", "belt_left_asis"))
+        self.slip_rings = (SlipRing(into=BELT_TENDONS.index("belt_lower_shoulder"), out_of=BELT_TENDONS.index("belt_lap"),
+                                    sites=sites, friction=float(friction)),)
 
     # -- settling with a cache -------------------------------------------------------------
     def _settled_state(self):

@@ -78,6 +78,7 @@ class Config:
     floor_friction: float = 0.5
     webbing: belts.Webbing = field(default_factory=belts.Webbing)
     belt_slack: float = 0.0
+    tongue_friction: float | None = None  # None: separate shoulder and lap belts; mu: one webbing through the tongue
     settle_damping: float = 20.0
     cache_dir: str | Path | None = None
     joint_stiffness_scale: float = 1.0
@@ -241,6 +242,7 @@ class Scene(loadcase.TranslatingBuckScene):
         self.data.qpos[:] = qpos
         release_overlapping_head_chest(m, self.data)
         self.bind_restraints(m)
+        self.bind_tongue(m, cfg.tongue_friction)
         self.bind_landmarks(m)
 
     def settle_key(self) -> dict:

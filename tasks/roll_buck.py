@@ -77,6 +77,7 @@ class Config:
     back_friction: float = 0.05
     webbing: belts.Webbing = field(default_factory=belts.Webbing)
     belt_slack: float = 0.0
+    tongue_friction: float | None = None  # None: separate shoulder and lap belts; mu: one webbing through the tongue
     settle_damping: float = 20.0  # 1/s
     cache_dir: str | Path | None = None
     joint_stiffness_scale: float = 1.0
@@ -191,6 +192,7 @@ class Scene(loadcase.Scene):
                                          == m.body_rootid[m.jnt_bodyid[root]]], node_dofs).astype(int)
         self.probe_joint = m.joint("probe_sphere").id if cfg.probe_sphere is not None else None
         self.bind_restraints(m)
+        self.bind_tongue(m, cfg.tongue_friction)
         self.bind_landmarks(m)
         self.marker = m.site("buck_marker").id
 

@@ -79,3 +79,18 @@ def test_frictionless_tongue_equalises_the_belts_and_conserves_the_webbing(tmp_p
 def test_tongue_friction_must_be_a_coefficient(tmp_path):
     with pytest.raises(TaskError, match="tongue_friction must be"):
         tasks.load("frontal_sled", cache_dir=tmp_path, tongue_friction=-0.1)
+
+
+@pytest.mark.skipif(not EMBEDDED_MODEL.is_file(), reason="embedded model mjcf/hbm_f50.xml not built")
+@pytest.mark.parametrize("task", ["rear_seat", "roll_buck"])
+def test_the_other_belted_load_cases_take_a_tongue_too(tmp_path, task):
+    env = tasks.load(task, cache_dir=tmp_path, settle_ms=50.0, duration_ms=5.0, tongue_friction=0.0)
+    scene, m = env.task.scene, env.physics.model.ptr
+    (ring,) = scene.slip_rings
+    pair = [scene.restraints[ring.into].tendon, scene.restraints[ring.out_of].tendon]
+    ts = env.reset()
+    total = m.tendon_lengthspring[pair, 1].sum()
+    while not ts.last():
+        ts = env.step(np.zeros(0))
+    assert m.tendon_lengthspring[pair, 1].sum() == pytest.approx(total, abs=1e-12)
+    assert all(np.isfinite(v).all() for v in env.task.channels.arrays()[1].values())
