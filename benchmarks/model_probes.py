@@ -26,6 +26,8 @@ Variants:
 - scapula_on_spine: each scapula's scapulothoracic joint on rib 5's vertebra (T5) instead of rib 5.
 - loop_joint_hard: the loop-closing right sternoclavicular connect with a 0.2 ms time constant.
 - ac_welded: the acromioclavicular balls removed (clavicle and scapula one body).
+- scapulothoracic_welded: each scapula fixed to rib 5 (the limit of the FE model's tie to the torso
+  flesh): the acromia drop 60-81 mm instead of 122-142 (Z 0.26 / 0.20), grand total 0.53.
 - webbing_E_half: the committed model with half the webbing modulus (task option ``webbing``).
 - clavicle_ring: the clavicles may carry the belt's rings (a patch of tasks/belts.py for the run).
 - tongue_mu_<mu>: one webbing through the buckle's tongue with friction mu (task option ``tongue_friction``)
@@ -161,6 +163,16 @@ def ac_welded(out: Path) -> Path:
     return _write_model(out, xml)
 
 
+def scapulothoracic_welded(out: Path) -> Path:
+    """The scapulothoracic joints removed (each scapula fixed to rib 5): the limit of the FE model's
+    tie of the scapulae to the torso flesh, whose Ogden law (alpha = 20) stiffens steeply with strain."""
+    xml, n = re.subn(r'\s*<joint name="Scapulothoracic_[LR]_\d+_[xyz]"[^>]*/>', "", MODEL.read_text())
+    assert n == 6, f"expected 6 scapulothoracic hinges, found {n}"
+    xml, n = re.subn(r'\s*<fixed name="Scapulothoracic_[LR]_\d+_[xyz]_law\d+"[^>]*>.*?</fixed>', "", xml, flags=re.S)
+    assert n > 0, "no scapulothoracic law tendons"
+    return _write_model(out, xml)
+
+
 def clavicle_ring(out: Path):
     """The committed model, with the clavicles allowed to carry belt rings (tasks/belts.py puts
     them on torso bodies of at least 1 kg: the sternum); the ring lands on whichever surface is
@@ -228,6 +240,7 @@ VARIANTS = {
     "flex": flex,
     "scapula_on_spine": scapula_on_spine,
     "ac_welded": ac_welded,
+    "scapulothoracic_welded": scapulothoracic_welded,
     "loop_joint_hard": loop_joint_hard,
     "webbing_E_half": lambda out: (MODEL, {"webbing": Webbing(youngs_modulus=WEBBING_E / 2)}),
     **{f"tongue_mu_{mu:g}": (lambda out, mu=mu: (MODEL, {"tongue_friction": mu})) for mu in (0.0, 0.2)},
