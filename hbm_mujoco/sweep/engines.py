@@ -363,7 +363,8 @@ class BatchEngine(Engine):
             slipping = bool(getattr(scene, "slip_rings", ()))
             if restraints:
                 r_ten, r_act, r_one_sided, r_ends = restraint_index(tuple(restraints))
-                # rest lengths and gains per simulation (a sweep may edit either), fixed during the run
+                # rest lengths and gains per simulation (a sweep may edit either); the rest lengths move
+                # during the run only where webbing slides through a ring (below)
                 r_rest, r_gain = restraint_springs(m, rows, r_ten, r_act, n)
 
         def sample(t):
