@@ -111,10 +111,15 @@ class Scene:
         d.qpos[:] = self.settled_qpos
         d.qvel[:] = self.settled_qvel
         d.time = 0.0
-        for ring in self.slip_rings:  # the webbing where the last run started
-            ring.undo(m, self.restraints)
+        self.reset_webbing(m)
         self.start(m, d)
         mujoco.mj_forward(m, d)
+
+    def reset_webbing(self, m) -> None:
+        """Belt webbing that slid through a ring in the last run back where that run started
+        (``m``'s rest lengths; what each run, and each sweep engine's per-variant state, starts from)."""
+        for ring in self.slip_rings:
+            ring.undo(m, self.restraints)
 
     def before_step(self, m, d) -> None:
         """Everything set before a physics step: the loading and the restraint springs' forces."""
@@ -150,7 +155,6 @@ class Scene:
         belt and the lap belt, its wrap angle from the sites before, at and after the buckle);
         None keeps them separate belts whose ends the buckle holds."""
         if friction is None:
-            self.slip_rings = ()
             return
         if not (np.isfinite(friction) and friction >= 0):
             raise TaskError(f"tongue_friction must be a friction coefficient >= 0 (or None), got {friction!r}")

@@ -263,14 +263,6 @@ class _DataView:
 CHECK_FIELDS = ("time", "qpos", "qvel", "cvel")
 
 
-def start_rest_lengths(scene) -> None:
-    """The scene's model back at its tightened belt rest lengths, where a belt's webbing slides
-    through a ring (a run of the scene's own may have moved it): where each engine's per-variant
-    webbing state starts."""
-    for ring in getattr(scene, "slip_rings", ()):
-        ring.undo(scene.model, scene.restraints)
-
-
 class BatchEngine(Engine):
     """``mujoco.batch.Batch``: C, float64, threaded over the variants of a chunk."""
 
@@ -289,8 +281,7 @@ class BatchEngine(Engine):
         d = mujoco.MjData(m)
         d.qpos[:], d.qvel[:] = scene.settled_qpos, scene.settled_qvel
         rec = _Recorder(d)
-        sv = copy.copy(scene)
-        sv.slip_rings = tuple(r.fresh() for r in getattr(scene, "slip_rings", ()))
+        sv = variant_scene(scene, {}, [])
         sv.start(m, rec)
         mujoco.mj_forward(m, d)
         sv.reference(m, rec)
@@ -322,7 +313,7 @@ class BatchEngine(Engine):
         if getattr(scene, "slip_rings", ()):
             # the webbing slides: each simulation's belt rest lengths are its own state (from the
             # tightened belt, the scene's own last run undone, and any edit of them kept)
-            start_rest_lengths(scene)
+            scene.reset_webbing(scene.model)
             if "tendon_lengthspring" not in rows:
                 rows["tendon_lengthspring"] = np.repeat(m.tendon_lengthspring[None], n, axis=0)
         scenes, models, datas = [], [], []

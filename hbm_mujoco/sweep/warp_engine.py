@@ -48,7 +48,7 @@ import mujoco
 import numpy as np
 
 from .engines import (BatchEngine, Engine, Outcome, _DataView, _ModelView, _Samples, channel_rows, failure_location,
-                      fill_outcomes, gravity_tables, screen_states, start_rest_lengths)
+                      fill_outcomes, gravity_tables, screen_states)
 from .law_tables import consumed_by_tables, kept_tendons, tables_for
 from .variants import variant_scene
 
@@ -115,7 +115,7 @@ class WarpEngine(Engine):
             raise ValueError(f"engine warp cannot run this chunk: {why}")
         wp, mjw = _warp_modules()
         t_start = time.perf_counter()
-        start_rest_lengths(scene)
+        scene.reset_webbing(scene.model)  # belt webbing a run of the scene's own slid: back at the start
         m = copy.copy(scene.model)
         n = len(variants)
         d = mujoco.MjData(m)
