@@ -31,7 +31,8 @@ Variants:
 - webbing_E_half: the committed model with half the webbing modulus (task option ``webbing``).
 - clavicle_ring: the clavicles may carry the belt's rings (a patch of tasks/belts.py for the run).
 - tongue_mu_<mu>: one webbing through the buckle's tongue with friction mu (task option ``tongue_friction``)
-  instead of the SAFER set-up's separate lap and shoulder belts (0: grand total 0.54; 0.2: 0.56).
+  instead of the SAFER set-up's separate lap and shoulder belts (0: grand total 0.54; 0.2: 0.56; 0.3: 0.57).
+``--detail`` also prints each belt's peak force.
 - cartilage_x<f>: the 20 rib-sternum bridges (costal cartilage) with f x their stiffness: the chest's
   compliance that rigid ribs lack (0.1: X 0.73, Y 0.53, Z 0.46, grand total 0.58; 0.01: 0.57).
 - armature_<A>: every occupant joint with A kg m^2 (kg on slides) of armature: what conditioning the
@@ -243,7 +244,7 @@ VARIANTS = {
     "scapulothoracic_welded": scapulothoracic_welded,
     "loop_joint_hard": loop_joint_hard,
     "webbing_E_half": lambda out: (MODEL, {"webbing": Webbing(youngs_modulus=WEBBING_E / 2)}),
-    **{f"tongue_mu_{mu:g}": (lambda out, mu=mu: (MODEL, {"tongue_friction": mu})) for mu in (0.0, 0.2)},
+    **{f"tongue_mu_{mu:g}": (lambda out, mu=mu: (MODEL, {"tongue_friction": mu})) for mu in (0.0, 0.2, 0.3)},
     "clavicle_ring": clavicle_ring,
     "armature_1e-5": lambda out: armature(1e-5, out),
     "cartilage_x0.1": lambda out: cartilage_scaled(0.1, out),
@@ -293,6 +294,8 @@ def main() -> None:
                     v = np.asarray(ch[row["channel"]])
                     print(f"    {row['channel']:22s} CORA {row['cora']:.2f}  peak {1e3 * v[np.argmax(np.abs(v))]:+7.0f} mm",
                           flush=True)
+                belts = [c for c in ch if c.startswith("belt_") and c.endswith("_force_n")]
+                print("    belt peaks: " + ", ".join(f"{c[5:-8]} {np.max(ch[c]):.0f} N" for c in belts), flush=True)
 
 
 if __name__ == "__main__":
